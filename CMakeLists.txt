@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(armtracker VERSION 0.1.0 LANGUAGES C CXX)
+
+# Every dependency comes from Debian's packages (see README "Dependencies"); nothing is
+# downloaded at configure or build time.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(ARMTRACKER_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(ARMTRACKER_BUILD_TESTS "Build the doctest suite" ON)
+option(ARMTRACKER_BUILD_BENCHMARKS "Build the Google Benchmark harnesses" ON)
+
+# Warnings are errors for our own targets only (interface targets of packages are untouched).
+set(ARMTRACKER_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror)
+if(ARMTRACKER_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_subdirectory(tracker)
+add_subdirectory(engine)
+
+if(ARMTRACKER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,22 @@
+#pragma once
+// The subcommands of `armtracker`. Each takes the words after its name and returns the
+// process exit status: 0 success, 1 a runtime failure, 2 bad input (usage, or a file that
+// cannot be used). Each prints its own usage for --help.
+#include <string>
+#include <vector>
+
+namespace armtracker::cli {
+
+struct Command {
+  const char* name;
+  const char* summary;
+  const char* usage;  // full --help text
+  int (*run)(const std::vector<std::string>& words);
+};
+
+const std::vector<Command>& commands();
+
+int runEstimate(const std::vector<std::string>& words);
+int runBench(const std::vector<std::string>& words);
+
+}  // namespace armtracker::cli

@@ -1,0 +1,75 @@
+// armtracker: one executable, with subcommands (`armtracker --help` lists them).
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "armtracker/io/csv_table.hpp"
+#include "cli_args.hpp"
+#include "commands.hpp"
+
+namespace armtracker::cli {
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> table = {
+      {"estimate", "run an orientation filter over an IMU CSV, write quaternions",
+       "usage: armtracker estimate --imu IN.csv --out OUT.csv [--filter NAME] [--params FILE]\n"
+       "\n"
+       "Reads a CSV with columns t, gyr_x..z (rad/s), acc_x..z (m/s^2), mag_x..z (uT); other\n"
+       "columns are ignored and '#' lines skipped. Writes t,q_w,q_x,q_y,q_z: one row per input\n"
+       "sample, the sensor-to-earth (ENU) orientation, initialised from accelerometer +\n"
+       "magnetometer, in one causal pass. Rejected readings are counted on stderr.\n"
+       "\n",
+       runEstimate},
+      {"bench", "accuracy and speed benchmarks (bench broad DIR)",
+       "usage: armtracker bench broad DIR [--filter NAME]... [--params FILE]\n"
+       "\n"
+       "Runs each filter (default: robust, paper, madgwick) over every trial CSV in DIR (the\n"
+       "BROAD benchmark, Laidig et al. 2021) and prints per-trial and mean total / heading /\n"
+       "inclination RMSE in degrees over the movement phases, and the time per sample.\n"
+       "\n",
+       runBench},
+  };
+  return table;
+}
+
+namespace {
+
+void printOverview() {
+  std::printf(
+      "armtracker - a 4-DOF wearable arm motion tracker (one IMU on the upper arm, a\n"
+      "potentiometer on the elbow)\n\nusage: armtracker COMMAND [OPTIONS]   (armtracker COMMAND --help for its options)\n\ncommands:\n");
+  for (const auto& c : commands()) std::printf("  %-10s %s\n", c.name, c.summary);
+}
+
+}  // namespace
+}  // namespace armtracker::cli
+
+int main(int argc, char** argv) {
+  using namespace armtracker::cli;
+  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
+    printOverview();
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string name = argv[1];
+  const std::vector<std::string> words(argv + 2, argv + argc);
+  for (const auto& command : commands()) {
+    if (name != command.name) continue;
+    try {
+      return command.run(words);
+    } catch (const UsageError& e) {
+      std::fprintf(stderr, "armtracker %s: %s\n\n%s", command.name, e.what(), command.usage);
+      return 2;
+    } catch (const armtracker::io::CsvError& e) {
+      std::fprintf(stderr, "armtracker %s: %s\n", command.name, e.what());
+      return 2;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "armtracker %s: %s\n", command.name, e.what());
+      return 1;
+    }
+  }
+  std::fprintf(stderr, "armtracker: unknown command '%s'\n\n", name.c_str());
+  printOverview();
+  return 2;
+}

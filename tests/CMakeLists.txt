@@ -1,0 +1,37 @@
+find_package(doctest REQUIRED)
+include(doctest)
+
+# Data that lives outside the repository (never copied in): tests that need it skip with a
+# message when it is absent, so the suite passes on a bare clone.
+get_filename_component(ARMTRACKER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
+
+file(GLOB_RECURSE ARMTRACKER_TRACKER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tracker/*.cpp)
+add_executable(tracker_tests ${ARMTRACKER_TRACKER_TESTS})
+target_link_libraries(tracker_tests PRIVATE armtracker_core doctest::doctest)
+target_include_directories(tracker_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(tracker_tests PRIVATE ${ARMTRACKER_WARNINGS})
+target_compile_definitions(tracker_tests PRIVATE
+  ARMTRACKER_SHARED_DIR="${ARMTRACKER_SHARED_DIR}"
+  ARMTRACKER_BINARY_DIR="${CMAKE_BINARY_DIR}")
+doctest_discover_tests(tracker_tests)
+
+# End-to-end tests of the command line (exit codes, messages, files written).
+file(GLOB ARMTRACKER_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+if(ARMTRACKER_CLI_TESTS)
+  add_executable(cli_tests ${ARMTRACKER_CLI_TESTS})
+  target_link_libraries(cli_tests PRIVATE armtracker_core doctest::doctest)
+  target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(cli_tests PRIVATE ${ARMTRACKER_WARNINGS})
+  target_compile_definitions(cli_tests PRIVATE
+    ARMTRACKER_EXE="$<TARGET_FILE:armtracker>"
+    ARMTRACKER_SHARED_DIR="${ARMTRACKER_SHARED_DIR}")
+  add_dependencies(cli_tests armtracker)
+  doctest_discover_tests(cli_tests)
+endif()
+
+if(ARMTRACKER_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_filters bench/bench_filters.cpp)
+  target_link_libraries(bench_filters PRIVATE armtracker_core benchmark::benchmark)
+  target_compile_options(bench_filters PRIVATE ${ARMTRACKER_WARNINGS})
+endif()

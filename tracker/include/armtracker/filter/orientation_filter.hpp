@@ -1,0 +1,32 @@
+#pragma once
+// The interface the command line, the benchmarks and (later) the live pipeline use to run any
+// of the orientation filters on a stream of samples. Each filter also has its own concrete
+// class with Params / State / Diagnostics (STYLE.md §2); this is the thin common face.
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+
+#include "armtracker/sensors/imu_sample.hpp"
+
+namespace armtracker {
+
+// How the world frame is chosen at the first usable sample.
+enum class InitMode {
+  kAccMag,  // absolute east-north-up from the first accelerometer + magnetometer reading
+  kTPose,   // the paper's T-pose (Fig. 1): world G = the IMU frame at the start, q0 = identity
+};
+
+class OrientationFilter {
+ public:
+  virtual ~OrientationFilter() = default;
+  // Consumes one sample in time order. Unusable parts are rejected and counted, never used.
+  virtual void update(const ImuSample& sample) = 0;
+  // q_world_from_sensor; identity until initialized().
+  virtual Eigen::Quaterniond orientation() const = 0;
+  virtual bool initialized() const = 0;
+  virtual const RejectionCounts& rejections() const = 0;
+  // Back to the state of a newly constructed filter with the same params.
+  virtual void reset() = 0;
+};
+
+}  // namespace armtracker

@@ -1,0 +1,164 @@
+#pragma once
+// A generic unscented Kalman filter on a manifold (after UKF-M, Brossard et al. 2020).
+//
+// The model supplies:
+//   using State = ...;                       // a point on the manifold
+//   static constexpr int kDim = N;            // tangent-space dimension
+//   static State retract(const State&, const Vector<N>&);          // x ⊕ δ
+//   static Vector<N> localCoordinates(const State& x, const State& y);  // y ⊖ x
+// and the caller passes the process f(x) and measurement h(x) as callables. Sigma points are
+// drawn in the tangent space at the mean, so a quaternion stays on the unit sphere and its
+// mean is a proper (iterated, intrinsic) mean — never an additive transform on four
+// components followed by renormalisation.
+//
+// Scaled unscented transform (Wan & van der Merwe 2000): λ = α²(N + κ) − N,
+//   Wm0 = λ/(N+λ), Wc0 = Wm0 + 1 − α² + β, Wi = 1/(2(N+λ)).
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+
+namespace armtracker::ukf {
+
+template <int N>
+using Vec = Eigen::Matrix<double, N, 1>;
+template <int R, int C>
+using Mat = Eigen::Matrix<double, R, C>;
+
+struct UnscentedParams {
+  double alpha = 1e-3;  // sigma-point spread; (0, 1]
+  double beta = 2.0;    // prior knowledge of the distribution (2 is optimal for Gaussians); ≥ 0
+  double kappa = 0.0;   // secondary scaling; N + κ > 0
+};
+
+template <int N>
+struct SigmaWeights {
+  double mean0 = 0.0;
+  double cov0 = 0.0;
+  double other = 0.0;  // weight of each of the 2N non-central points (mean and covariance)
+  double spread = 0.0; // √(N + λ): sigma points sit at ±spread · columns of chol(P)
+
+  static SigmaWeights make(const UnscentedParams& p) {
+    SigmaWeights w;
+    const double lambda = p.alpha * p.alpha * (N + p.kappa) - N;
+    w.mean0 = lambda / (N + lambda);
+    w.cov0 = w.mean0 + 1.0 - p.alpha * p.alpha + p.beta;
+    w.other = 1.0 / (2.0 * (N + lambda));
+    w.spread = std::sqrt(N + lambda);
+    return w;
+  }
+};
+
+// The 2N tangent offsets ±spread·L_i with P = L Lᵀ. Returns false if P is not positive
+// definite (the caller records it and repairs P).
+template <int N>
+bool sigmaOffsets(const Mat<N, N>& P, double spread, Mat<N, 2 * N>& offsets) {
+  Eigen::LLT<Mat<N, N>> llt(P);
+  if (llt.info() != Eigen::Success) return false;
+  const Mat<N, N> L = spread * llt.matrixL().toDenseMatrix();
+  offsets.template leftCols<N>() = L;
+  offsets.template rightCols<N>() = -L;
+  return true;
+}
+
+// Intrinsic weighted mean of points on the manifold: Gauss–Newton in the tangent space,
+// started at `guess` (the image of the central sigma point).
+template <class Model, std::size_t K>
+typename Model::State manifoldMean(const std::array<typename Model::State, K>& points,
+                                   const SigmaWeights<Model::kDim>& w,
+                                   const typename Model::State& guess) {
+  typename Model::State mean = guess;
+  for (int iteration = 0; iteration < 4; ++iteration) {
+    Vec<Model::kDim> step = w.mean0 * Model::localCoordinates(mean, points[0]);
+    for (std::size_t i = 1; i < K; ++i) step += w.other * Model::localCoordinates(mean, points[i]);
+    mean = Model::retract(mean, step);
+    if (step.squaredNorm() < 1e-24) break;
+  }
+  return mean;
+}
+
+template <int N>
+void symmetrize(Mat<N, N>& P) {
+  P = 0.5 * (P + P.transpose()).eval();
+}
+
+}  // namespace armtracker::ukf
+
+namespace armtracker::ukf {
+
+// Unscented prediction x ← f(x) with additive tangent-space process noise Q. Returns false
+// (and leaves x, P untouched) if P was not positive definite.
+template <class Model, class Process>
+bool predict(typename Model::State& x, Mat<Model::kDim, Model::kDim>& P, const SigmaWeights<Model::kDim>& w,
+             Process&& f, const Mat<Model::kDim, Model::kDim>& Q) {
+  constexpr int N = Model::kDim;
+  Mat<N, 2 * N> offsets;
+  if (!sigmaOffsets<N>(P, w.spread, offsets)) return false;
+  std::array<typename Model::State, 2 * N + 1> propagated;
+  propagated[0] = f(x);
+  for (int i = 0; i < 2 * N; ++i) propagated[i + 1] = f(Model::retract(x, offsets.col(i)));
+  const typename Model::State mean = manifoldMean<Model>(propagated, w, propagated[0]);
+  Mat<N, N> cov = Q;
+  for (int i = 0; i <= 2 * N; ++i) {
+    const Vec<N> d = Model::localCoordinates(mean, propagated[i]);
+    cov.noalias() += (i == 0 ? w.cov0 : w.other) * d * d.transpose();
+  }
+  symmetrize<N>(cov);
+  x = mean;
+  P = cov;
+  return true;
+}
+
+// The predicted measurement and its statistics for one correction.
+template <int N, int M>
+struct Innovation {
+  Vec<M> residual = Vec<M>::Zero();          // z − ẑ
+  Mat<M, M> covariance = Mat<M, M>::Zero();  // S = Pzz + R
+  Mat<N, M> cross = Mat<N, M>::Zero();       // Pxz
+  double nis = 0.0;                          // normalised innovation squared νᵀ S⁻¹ ν ~ χ²(M)
+  bool valid = false;                        // false if P or S was not positive definite
+};
+
+// Unscented measurement prediction for z = h(x) + r, r ~ N(0, R). The residual is z − ẑ.
+template <class Model, int M, class Measure>
+Innovation<Model::kDim, M> innovate(const typename Model::State& x, const Mat<Model::kDim, Model::kDim>& P,
+                                    const SigmaWeights<Model::kDim>& w, Measure&& h, const Vec<M>& z,
+                                    const Mat<M, M>& R) {
+  constexpr int N = Model::kDim;
+  Innovation<N, M> out;
+  Mat<N, 2 * N> offsets;
+  if (!sigmaOffsets<N>(P, w.spread, offsets)) return out;
+  std::array<Vec<M>, 2 * N + 1> predicted;
+  predicted[0] = h(x);
+  for (int i = 0; i < 2 * N; ++i) predicted[i + 1] = h(Model::retract(x, offsets.col(i)));
+  Vec<M> z_mean = w.mean0 * predicted[0];
+  for (int i = 1; i <= 2 * N; ++i) z_mean += w.other * predicted[i];
+  out.covariance = R;
+  for (int i = 0; i <= 2 * N; ++i) {
+    const Vec<M> dz = predicted[i] - z_mean;
+    const double weight = i == 0 ? w.cov0 : w.other;
+    out.covariance.noalias() += weight * dz * dz.transpose();
+    // The tangent offset of sigma point i from the mean is exactly offsets.col(i - 1)
+    // (localCoordinates(x, retract(x, δ)) = δ), and 0 for the central point.
+    if (i > 0) out.cross.noalias() += weight * offsets.col(i - 1) * dz.transpose();
+  }
+  out.residual = z - z_mean;
+  Eigen::LLT<Mat<M, M>> llt(out.covariance);
+  if (llt.info() != Eigen::Success) return out;
+  out.nis = out.residual.dot(llt.solve(out.residual));
+  out.valid = true;
+  return out;
+}
+
+// Applies an innovation: K = Pxz S⁻¹, x ← x ⊕ Kν, P ← P − K S Kᵀ.
+template <class Model, int M>
+void applyCorrection(typename Model::State& x, Mat<Model::kDim, Model::kDim>& P,
+                     const Innovation<Model::kDim, M>& innovation) {
+  constexpr int N = Model::kDim;
+  const Mat<N, M> gain = innovation.covariance.llt().solve(innovation.cross.transpose()).transpose();
+  x = Model::retract(x, gain * innovation.residual);
+  P.noalias() -= gain * innovation.covariance * gain.transpose();
+  symmetrize<N>(P);
+}
+
+}  // namespace armtracker::ukf

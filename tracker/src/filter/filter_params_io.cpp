@@ -1,0 +1,113 @@
+#include <charconv>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "armtracker/filter/filter_factory.hpp"
+
+namespace armtracker {
+
+namespace {
+
+using FieldMap = std::map<std::string, double*, std::less<>>;
+
+FieldMap fieldsOf(FilterConfig& c) {
+  FieldMap f;
+  auto& p = c.paper;
+  f["paper.unscented.alpha"] = &p.unscented.alpha;
+  f["paper.unscented.beta"] = &p.unscented.beta;
+  f["paper.unscented.kappa"] = &p.unscented.kappa;
+  f["paper.attitude_noise_rad_per_sqrt_s"] = &p.attitude_noise_rad_per_sqrt_s;
+  f["paper.rate_noise_rad_s_per_sqrt_s"] = &p.rate_noise_rad_s_per_sqrt_s;
+  f["paper.gyro_noise_rad_s"] = &p.gyro_noise_rad_s;
+  f["paper.accel_noise_mps2"] = &p.accel_noise_mps2;
+  f["paper.mag_noise_ut"] = &p.mag_noise_ut;
+  f["paper.initial_attitude_std_rad"] = &p.initial_attitude_std_rad;
+  f["paper.initial_rate_std_rad_s"] = &p.initial_rate_std_rad_s;
+  auto& r = c.robust;
+  f["robust.unscented.alpha"] = &r.unscented.alpha;
+  f["robust.unscented.beta"] = &r.unscented.beta;
+  f["robust.unscented.kappa"] = &r.unscented.kappa;
+  f["robust.gyro_noise_rad_per_sqrt_s"] = &r.gyro_noise_rad_per_sqrt_s;
+  f["robust.bias_walk_rad_s_per_sqrt_s"] = &r.bias_walk_rad_s_per_sqrt_s;
+  f["robust.initial_attitude_std_rad"] = &r.initial_attitude_std_rad;
+  f["robust.initial_bias_std_rad_s"] = &r.initial_bias_std_rad_s;
+  f["robust.accel_lowpass_s"] = &r.accel_lowpass_s;
+  f["robust.accel_direction_noise"] = &r.accel_direction_noise;
+  f["robust.accel_norm_noise_gain"] = &r.accel_norm_noise_gain;
+  f["robust.mag_heading_noise_rad"] = &r.mag_heading_noise_rad;
+  f["robust.mag_norm_threshold"] = &r.mag_norm_threshold;
+  f["robust.mag_dip_threshold_rad"] = &r.mag_dip_threshold_rad;
+  f["robust.mag_new_field_s"] = &r.mag_new_field_s;
+  f["robust.mag_new_field_min_rate_rad_s"] = &r.mag_new_field_min_rate_rad_s;
+  f["robust.mag_nis_gate"] = &r.mag_nis_gate;
+  f["robust.rest_gyro_threshold_rad_s"] = &r.rest_gyro_threshold_rad_s;
+  f["robust.rest_accel_threshold_mps2"] = &r.rest_accel_threshold_mps2;
+  f["robust.rest_min_duration_s"] = &r.rest_min_duration_s;
+  f["robust.rest_lowpass_s"] = &r.rest_lowpass_s;
+  f["robust.rest_bias_noise_rad_s"] = &r.rest_bias_noise_rad_s;
+  f["madgwick.beta_rad_s"] = &c.madgwick.beta_rad_s;
+  return f;
+}
+
+std::string_view trim(std::string_view s) {
+  const auto first = s.find_first_not_of(" \t\r");
+  if (first == std::string_view::npos) return {};
+  const auto last = s.find_last_not_of(" \t\r");
+  return s.substr(first, last - first + 1);
+}
+
+}  // namespace
+
+void parseFilterParams(std::string_view text, std::string_view display_name, FilterConfig& config) {
+  FilterConfig edited = config;
+  const FieldMap fields = fieldsOf(edited);
+  std::size_t line_number = 0;
+  while (!text.empty()) {
+    const auto end = text.find('\n');
+    std::string_view line = text.substr(0, end);
+    text = end == std::string_view::npos ? std::string_view{} : text.substr(end + 1);
+    ++line_number;
+    if (const auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+    line = trim(line);
+    if (line.empty()) continue;
+    const auto fail = [&](const std::string& what) {
+      std::ostringstream message;
+      message << display_name << ":" << line_number << ": " << what;
+      throw std::runtime_error(message.str());
+    };
+    const auto eq = line.find('=');
+    if (eq == std::string_view::npos) fail("expected 'name = value', got '" + std::string(line) + "'");
+    const std::string_view key = trim(line.substr(0, eq));
+    const std::string_view value_text = trim(line.substr(eq + 1));
+    const auto field = fields.find(key);
+    if (field == fields.end()) fail("unknown parameter '" + std::string(key) + "'");
+    double value = 0.0;
+    const auto [ptr, ec] = std::from_chars(value_text.data(), value_text.data() + value_text.size(), value);
+    if (ec != std::errc{} || ptr != value_text.data() + value_text.size()) {
+      fail("parameter '" + std::string(key) + "': '" + std::string(value_text) + "' is not a number");
+    }
+    *field->second = value;
+  }
+  // Validate as a whole so a bad value is reported with its field name and range.
+  try {
+    edited.paper.validate();
+    edited.robust.validate();
+    edited.madgwick.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string(display_name) + ": " + e.what());
+  }
+  config = edited;
+}
+
+void loadFilterParams(const std::filesystem::path& file, FilterConfig& config) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error(file.string() + ": cannot open the params file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  parseFilterParams(text.str(), file.string(), config);
+}
+
+}  // namespace armtracker
