@@ -29,9 +29,10 @@ if(ARMTRACKER_CLI_TESTS)
   doctest_discover_tests(cli_tests)
 endif()
 
+# Benchmarks are plain harnesses that print ns/op and ratios to a baseline run in the same
+# process; they are built with the suite but never run as tests.
 if(ARMTRACKER_BUILD_BENCHMARKS)
-  find_package(benchmark REQUIRED)
   add_executable(bench_filters bench/bench_filters.cpp)
-  target_link_libraries(bench_filters PRIVATE armtracker_core benchmark::benchmark)
+  target_link_libraries(bench_filters PRIVATE armtracker_core)
   target_compile_options(bench_filters PRIVATE ${ARMTRACKER_WARNINGS})
 endif()

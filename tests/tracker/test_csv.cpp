@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "armtracker/conventions.hpp"
 #include "armtracker/io/csv_table.hpp"
 #include "armtracker/io/imu_csv.hpp"
 #include "support/test_support.hpp"
@@ -461,6 +462,13 @@ TEST_CASE("CSV: writeQuaternionCsv to an unwritable path names the file") {
   } catch (const std::runtime_error& error) {
     INFO(error.what());
     CHECK(contains(error.what(), file.string()));
+  }
+  // A full disk shows only when the buffer is flushed: the error must still come.
+  if (fs::exists("/dev/full")) {
+    const std::vector<double> many_t_s(10000, 1.0);
+    const std::vector<Eigen::Quaterniond> many(10000, Eigen::Quaterniond::Identity());
+    CHECK_THROWS_WITH_AS(armtracker::io::writeQuaternionCsv("/dev/full", many_t_s, many),
+                         doctest::Contains("/dev/full"), std::runtime_error);
   }
   CHECK_THROWS_AS(armtracker::io::writeQuaternionCsv(dir.path() / "x.csv", t_s, {}), std::invalid_argument);
 }

@@ -10,7 +10,6 @@
 #include "armtracker/conventions.hpp"
 #include "armtracker/kinematics/arm_kinematics.hpp"
 #include "armtracker/math/so3.hpp"
-#include "support/test_support.hpp"
 
 namespace {
 
@@ -24,8 +23,8 @@ using Eigen::Vector3d;
 
 // Positions are ~0.5 m built from a handful of double operations: a few ulps of 0.5 m.
 constexpr double kPositionTolM = 1e-12;
-// Angles recovered through atan2 of such positions.
-constexpr double kAngleTolRad = 1e-9;
+// Angles recovered through atan2 of such positions: a few ulps of π.
+constexpr double kAngleTolRad = 1e-12;
 
 ArmGeometry geometry(ArmSide side) {
   ArmGeometry g;
@@ -37,6 +36,13 @@ ArmGeometry geometry(ArmSide side) {
 
 Quaterniond aboutAxis(double angle_rad, const Vector3d& axis) {
   return Quaterniond(Eigen::AngleAxisd(angle_rad, axis.normalized()));
+}
+
+// Sign-invariant angle between two rotations, rad. atan2 of the error quaternion's parts
+// rather than so3::angleBetween's acos, which resolves no finer than ~1e-8 rad near 0.
+double angleRad(const Quaterniond& a, const Quaterniond& b) {
+  const Quaterniond error = a.normalized() * b.normalized().conjugate();
+  return 2.0 * std::atan2(error.vec().norm(), std::abs(error.w()));
 }
 
 bool near(const Vector3d& a, const Vector3d& b, double tol = kPositionTolM) {
@@ -62,7 +68,7 @@ TEST_CASE("Kinematics: T-pose puts elbow and wrist along +x (right) or -x (left)
     const ArmPose pose = armPose(Quaterniond::Identity(), 0.0, g);
     CHECK(near(pose.elbow_world_m, Vector3d(sign * 0.31, 0, 0)));
     CHECK(near(pose.wrist_world_m, Vector3d(sign * (0.31 + 0.27), 0, 0)));
-    CHECK(armtracker::test::angleDeg(pose.q_world_from_forearm, Quaterniond::Identity()) < 1e-12);
+    CHECK(angleRad(pose.q_world_from_forearm, Quaterniond::Identity()) < kAngleTolRad);
   }
 }
 
@@ -71,12 +77,12 @@ TEST_CASE("Kinematics: 90 degree flexion in T-pose turns the forearm to +y on bo
   const ArmPose right = armPose(Quaterniond::Identity(), kPi / 2, geometry(ArmSide::kRight));
   CHECK(near(right.elbow_world_m, Vector3d(0.31, 0, 0)));
   CHECK(near(right.wrist_world_m, Vector3d(0.31, 0.27, 0)));
-  CHECK(armtracker::test::angleDeg(right.q_world_from_forearm, aboutAxis(kPi / 2, Vector3d::UnitZ())) < 1e-9);
+  CHECK(angleRad(right.q_world_from_forearm, aboutAxis(kPi / 2, Vector3d::UnitZ())) < kAngleTolRad);
 
   const ArmPose left = armPose(Quaterniond::Identity(), kPi / 2, geometry(ArmSide::kLeft));
   CHECK(near(left.elbow_world_m, Vector3d(-0.31, 0, 0)));
   CHECK(near(left.wrist_world_m, Vector3d(-0.31, 0.27, 0)));
-  CHECK(armtracker::test::angleDeg(left.q_world_from_forearm, aboutAxis(-kPi / 2, Vector3d::UnitZ())) < 1e-9);
+  CHECK(angleRad(left.q_world_from_forearm, aboutAxis(-kPi / 2, Vector3d::UnitZ())) < kAngleTolRad);
 }
 
 TEST_CASE("Kinematics: arm hanging down, elbow flexed 90 degrees, hand forward") {
@@ -132,8 +138,8 @@ TEST_CASE("Kinematics: random poses keep segment lengths, elbow angle and hinge 
       // body frame it is q_u followed by the elbow turn: q_f = q_u ⊗ Rz(±θ).
       CHECK(near(pose.q_world_from_forearm * Vector3d(sign * g.forearm_length_m, 0, 0), forearm_m));
       CHECK(near(pose.q_world_from_forearm * Vector3d::UnitZ(), z_imu_world, 1e-14));
-      CHECK(armtracker::test::angleDeg(pose.q_world_from_forearm,
-                                       q_u * aboutAxis(sign * theta_rad, Vector3d::UnitZ())) < 1e-9);
+      CHECK(angleRad(pose.q_world_from_forearm,
+                     q_u * aboutAxis(sign * theta_rad, Vector3d::UnitZ())) < kAngleTolRad);
       CHECK(std::abs(pose.q_world_from_forearm.norm() - 1.0) < 1e-14);
     }
   }

@@ -40,6 +40,8 @@ FieldMap fieldsOf(FilterConfig& c) {
   f["robust.mag_heading_noise_rad"] = &r.mag_heading_noise_rad;
   f["robust.mag_norm_threshold"] = &r.mag_norm_threshold;
   f["robust.mag_dip_threshold_rad"] = &r.mag_dip_threshold_rad;
+  f["robust.mag_test_lowpass_s"] = &r.mag_test_lowpass_s;
+  f["robust.mag_settle_s"] = &r.mag_settle_s;
   f["robust.mag_new_field_s"] = &r.mag_new_field_s;
   f["robust.mag_new_field_min_rate_rad_s"] = &r.mag_new_field_min_rate_rad_s;
   f["robust.mag_nis_gate"] = &r.mag_nis_gate;

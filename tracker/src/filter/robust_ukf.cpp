@@ -26,6 +26,8 @@ void RobustUkfParams::validate() const {
   requirePositive("mag_heading_noise_rad", mag_heading_noise_rad);
   requireInRange("mag_norm_threshold", mag_norm_threshold, 0.0, 1.0, true);
   requireInRange("mag_dip_threshold_rad", mag_dip_threshold_rad, 0.0, kPi / 2, true);
+  requireInRange("mag_test_lowpass_s", mag_test_lowpass_s, 0.0, 10.0);
+  requireInRange("mag_settle_s", mag_settle_s, 0.0, 60.0);
   requireInRange("mag_new_field_s", mag_new_field_s, 0.0, 1e6);
   requireInRange("mag_new_field_min_rate_rad_s", mag_new_field_min_rate_rad_s, 0.0, 100.0);
   requirePositive("mag_nis_gate", mag_nis_gate);
@@ -113,11 +115,13 @@ void RobustUkf::initialize(const ImuSample& sample) {
   state_.q_output_from_world =
       params_.init_mode == InitMode::kTPose ? q0->conjugate() : Eigen::Quaterniond::Identity();
   state_.q_inertial_from_sensor = *q0;
-  state_.accel_inertial_lp_mps2 = *q0 * sample.accel_sensor_mps2;
   state_.gravity_norm_mps2 = sample.accel_sensor_mps2.norm();
   const Eigen::Vector3d field_world = *q0 * sample.mag_sensor_ut;
+  state_.mag_consistent_s = params_.mag_settle_s;
   state_.mag_norm_ref = field_world.norm();
   state_.mag_dip_ref_rad = dipOf(field_world);
+  state_.mag_norm_lp = state_.mag_norm_ref;
+  state_.mag_dip_lp_rad = state_.mag_dip_ref_rad;
   state_.rest_gyro_lp_rad_s = sample.gyro_sensor_rad_s;
   state_.rest_accel_lp_mps2 = sample.accel_sensor_mps2;
   state_.initialized = true;
@@ -142,9 +146,16 @@ void RobustUkf::predict(const Eigen::Vector3d& gyro_sensor_rad_s, double dt_s) {
 void RobustUkf::correctAccel(const Eigen::Vector3d& accel_sensor_mps2, double dt_s) {
   Eigen::Vector3d gravity_sensor = accel_sensor_mps2;
   if (params_.accel_lowpass_s > 0.0) {
-    const double k = lowpassGain(dt_s, params_.accel_lowpass_s);
-    state_.accel_inertial_lp_mps2 += k * (state_.q_inertial_from_sensor * accel_sensor_mps2 - state_.accel_inertial_lp_mps2);
-    gravity_sensor = state_.q_inertial_from_sensor.conjugate() * state_.accel_inertial_lp_mps2;
+    auto& lowpass = state_.accel_inertial_lp;
+    const Eigen::Vector3d accel_inertial_mps2 = state_.q_inertial_from_sensor * accel_sensor_mps2;
+    // Coefficients follow the sample rate (set at the first step, renewed if it drifts by 5%).
+    const double period_s = state_.clock.periodEstimate_s();
+    if (lowpass.samplePeriod_s() == 0.0 || std::abs(period_s - lowpass.samplePeriod_s()) > 0.05 * lowpass.samplePeriod_s()) {
+      const Eigen::Vector3d current = lowpass.samplePeriod_s() == 0.0 ? accel_inertial_mps2 : lowpass.output();
+      lowpass.setTimeConstant(params_.accel_lowpass_s, lowpass.samplePeriod_s() == 0.0 ? dt_s : period_s);
+      lowpass.resetTo(current);
+    }
+    gravity_sensor = state_.q_inertial_from_sensor.conjugate() * lowpass.step(accel_inertial_mps2);
   }
   const double norm = gravity_sensor.norm();
   if (!(norm > 0.0)) return;
@@ -164,8 +175,11 @@ void RobustUkf::correctAccel(const Eigen::Vector3d& accel_sensor_mps2, double dt
 
 void RobustUkf::correctMag(const Eigen::Vector3d& mag_sensor, const Eigen::Vector3d& gyro_sensor_rad_s, double dt_s) {
   const Eigen::Vector3d field_world = state_.x.q_world_from_sensor * mag_sensor;
-  const double norm = field_world.norm();
-  const double dip_rad = dipOf(field_world);
+  const double k_test = lowpassGain(dt_s, params_.mag_test_lowpass_s);
+  state_.mag_norm_lp += k_test * (field_world.norm() - state_.mag_norm_lp);
+  state_.mag_dip_lp_rad += k_test * (dipOf(field_world) - state_.mag_dip_lp_rad);
+  const double norm = state_.mag_norm_lp;
+  const double dip_rad = state_.mag_dip_lp_rad;
   const auto consistent = [this](double n, double d, double ref_n, double ref_d) {
     return std::abs(n - ref_n) <= params_.mag_norm_threshold * ref_n && std::abs(d - ref_d) <= params_.mag_dip_threshold_rad;
   };
@@ -186,20 +200,28 @@ void RobustUkf::correctMag(const Eigen::Vector3d& mag_sensor, const Eigen::Vecto
       state_.mag_candidate_s = 1e-9;
     }
     if (state_.mag_candidate_s < params_.mag_new_field_s) {
+      state_.mag_consistent_s = 0.0;
       ++state_.mag_disturbed;
       diagnostics_.mag_disturbed = true;
       return;
     }
     state_.mag_norm_ref = state_.mag_candidate_norm;
     state_.mag_dip_ref_rad = state_.mag_candidate_dip_rad;
+    state_.mag_consistent_s = params_.mag_settle_s;
   }
   state_.mag_candidate_s = 0.0;
+  state_.mag_consistent_s += dt_s;
+  if (state_.mag_consistent_s < params_.mag_settle_s) {
+    ++state_.mag_disturbed;
+    diagnostics_.mag_disturbed = true;
+    return;
+  }
 
   const double e = field_world.x();
   const double n = field_world.y();
   const double u = field_world.z();
   const double horizontal_sq = e * e + n * n;
-  if (horizontal_sq < 1e-6 * norm * norm) return;
+  if (horizontal_sq < 1e-6 * field_world.squaredNorm()) return;
   // ψ = atan2(−e, n) is the heading of the field; north defines ψ_ref = 0. Under a world-frame
   // rotation δ: dψ = δz − (u/h²)(e δx + n δy). The tilt terms enter S only ("consider").
   Mat<1, 6> H = Mat<1, 6>::Zero();

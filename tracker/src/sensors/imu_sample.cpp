@@ -51,8 +51,10 @@ SampleClock::Step SampleClock::advance(double t_s) {
     step.gap_s = dt_s - params_.max_step_s;
     return step;
   }
-  // A slow running estimate of the period (for the stamps that are unusable), ~100 samples.
-  period_estimate_s_ += 0.01 * (dt_s - period_estimate_s_);
+  // A slow running estimate of the period (for the stamps that are unusable), ~100 samples,
+  // started at the first measured step rather than at the nominal guess.
+  period_estimate_s_ = has_measured_period_ ? period_estimate_s_ + 0.01 * (dt_s - period_estimate_s_) : dt_s;
+  has_measured_period_ = true;
   step.dt_s = dt_s;
   return step;
 }

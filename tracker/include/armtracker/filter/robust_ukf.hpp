@@ -21,6 +21,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "armtracker/filter/lowpass.hpp"
 #include "armtracker/filter/orientation_filter.hpp"
 #include "armtracker/filter/unscented.hpp"
 
@@ -36,8 +37,8 @@ struct RobustUkfParams {
   double initial_attitude_std_rad = 0.1;     // after the acc+mag initialisation; > 0
   double initial_bias_std_rad_s = 0.01;      // turn-on bias of a MEMS gyro, ~0.5 °/s; > 0
 
-  // Accelerometer. Time constant of the low-pass in the gyro-fixed frame, s; 0 uses the raw
-  // reading. [0, 60]
+  // Accelerometer. Time constant of the (2nd-order Butterworth) low-pass in the gyro-fixed
+  // frame, s; 0 uses the raw reading. [0, 60]
   double accel_lowpass_s = 3.0;
   // Std of the measured gravity direction (unit vector, ≈ rad), at ‖a‖ = g; > 0.
   double accel_direction_noise = 0.02;
@@ -50,6 +51,12 @@ struct RobustUkfParams {
   // fraction, or its dip by more than mag_dip_threshold_rad. (0, 1], (0, π/2].
   double mag_norm_threshold = 0.1;
   double mag_dip_threshold_rad = 10.0 * 3.14159265358979323846 / 180.0;
+  // Norm and dip are low-passed with this time constant before the tests, so that sensor
+  // noise alone does not trip them, s. [0, 10]
+  double mag_test_lowpass_s = 0.05;
+  // After a disturbance, the field must stay consistent this long before it is used again:
+  // a field that passes the norm and dip tests only now and then is still disturbed. [0, 60]
+  double mag_settle_s = 1.0;
   // A new, self-consistent field becomes the reference after this much time in motion, s.
   double mag_new_field_s = 20.0;
   double mag_new_field_min_rate_rad_s = 20.0 * 3.14159265358979323846 / 180.0;  // "in motion"
@@ -88,7 +95,7 @@ struct RobustUkfState {
   Eigen::Quaterniond q_output_from_world = Eigen::Quaterniond::Identity();
   // Accelerometer low-pass, in the frame I that the bias-corrected gyro keeps fixed.
   Eigen::Quaterniond q_inertial_from_sensor = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d accel_inertial_lp_mps2 = Eigen::Vector3d::Zero();
+  ButterworthLowpass3 accel_inertial_lp{};  // in m/s²
   double gravity_norm_mps2 = 9.80665;
   // Magnetic reference and the candidate for a new one.
   double mag_norm_ref = 0.0;
@@ -96,6 +103,9 @@ struct RobustUkfState {
   double mag_candidate_norm = 0.0;
   double mag_candidate_dip_rad = 0.0;
   double mag_candidate_s = 0.0;
+  double mag_norm_lp = 0.0;       // low-passed field norm and dip under test
+  double mag_dip_lp_rad = 0.0;
+  double mag_consistent_s = 0.0;  // time since the field last failed the norm/dip test
   // Rest detection.
   Eigen::Vector3d rest_gyro_lp_rad_s = Eigen::Vector3d::Zero();
   Eigen::Vector3d rest_accel_lp_mps2 = Eigen::Vector3d::Zero();

@@ -62,17 +62,22 @@ bool sigmaOffsets(const Mat<N, N>& P, double spread, Mat<N, 2 * N>& offsets) {
 }
 
 // Intrinsic weighted mean of points on the manifold: Gauss–Newton in the tangent space,
-// started at `guess` (the image of the central sigma point).
+// started at `guess` (the image of the central sigma point). Also returns each point's
+// tangent deviation from the mean, which the covariance needs. The deviations of the last
+// iteration, shifted by its step, are exact to O(|step|·|deviation|); the loop stops once
+// |step| < 1e-9 rad, so that is below 1e-11 of the spread.
 template <class Model, std::size_t K>
 typename Model::State manifoldMean(const std::array<typename Model::State, K>& points,
-                                   const SigmaWeights<Model::kDim>& w,
-                                   const typename Model::State& guess) {
+                                   const SigmaWeights<Model::kDim>& w, const typename Model::State& guess,
+                                   std::array<Vec<Model::kDim>, K>& deviations) {
   typename Model::State mean = guess;
-  for (int iteration = 0; iteration < 4; ++iteration) {
-    Vec<Model::kDim> step = w.mean0 * Model::localCoordinates(mean, points[0]);
-    for (std::size_t i = 1; i < K; ++i) step += w.other * Model::localCoordinates(mean, points[i]);
+  for (int iteration = 0; iteration < 8; ++iteration) {
+    for (std::size_t i = 0; i < K; ++i) deviations[i] = Model::localCoordinates(mean, points[i]);
+    Vec<Model::kDim> step = w.mean0 * deviations[0];
+    for (std::size_t i = 1; i < K; ++i) step += w.other * deviations[i];
     mean = Model::retract(mean, step);
-    if (step.squaredNorm() < 1e-24) break;
+    for (auto& d : deviations) d -= step;
+    if (step.squaredNorm() < 1e-18) break;
   }
   return mean;
 }
@@ -97,12 +102,11 @@ bool predict(typename Model::State& x, Mat<Model::kDim, Model::kDim>& P, const S
   std::array<typename Model::State, 2 * N + 1> propagated;
   propagated[0] = f(x);
   for (int i = 0; i < 2 * N; ++i) propagated[i + 1] = f(Model::retract(x, offsets.col(i)));
-  const typename Model::State mean = manifoldMean<Model>(propagated, w, propagated[0]);
+  std::array<Vec<N>, 2 * N + 1> deviations;
+  const typename Model::State mean = manifoldMean<Model>(propagated, w, propagated[0], deviations);
   Mat<N, N> cov = Q;
-  for (int i = 0; i <= 2 * N; ++i) {
-    const Vec<N> d = Model::localCoordinates(mean, propagated[i]);
-    cov.noalias() += (i == 0 ? w.cov0 : w.other) * d * d.transpose();
-  }
+  cov.noalias() += w.cov0 * deviations[0] * deviations[0].transpose();
+  for (int i = 1; i <= 2 * N; ++i) cov.noalias() += w.other * deviations[i] * deviations[i].transpose();
   symmetrize<N>(cov);
   x = mean;
   P = cov;
@@ -115,6 +119,7 @@ struct Innovation {
   Vec<M> residual = Vec<M>::Zero();          // z − ẑ
   Mat<M, M> covariance = Mat<M, M>::Zero();  // S = Pzz + R
   Mat<N, M> cross = Mat<N, M>::Zero();       // Pxz
+  Mat<N, M> gain = Mat<N, M>::Zero();        // K = Pxz S⁻¹
   double nis = 0.0;                          // normalised innovation squared νᵀ S⁻¹ ν ~ χ²(M)
   bool valid = false;                        // false if P or S was not positive definite
 };
@@ -146,6 +151,7 @@ Innovation<Model::kDim, M> innovate(const typename Model::State& x, const Mat<Mo
   Eigen::LLT<Mat<M, M>> llt(out.covariance);
   if (llt.info() != Eigen::Success) return out;
   out.nis = out.residual.dot(llt.solve(out.residual));
+  out.gain = llt.solve(out.cross.transpose()).transpose();
   out.valid = true;
   return out;
 }
@@ -155,9 +161,9 @@ template <class Model, int M>
 void applyCorrection(typename Model::State& x, Mat<Model::kDim, Model::kDim>& P,
                      const Innovation<Model::kDim, M>& innovation) {
   constexpr int N = Model::kDim;
-  const Mat<N, M> gain = innovation.covariance.llt().solve(innovation.cross.transpose()).transpose();
-  x = Model::retract(x, gain * innovation.residual);
-  P.noalias() -= gain * innovation.covariance * gain.transpose();
+  x = Model::retract(x, innovation.gain * innovation.residual);
+  // K S Kᵀ = Pxz Kᵀ.
+  P.noalias() -= innovation.cross * innovation.gain.transpose();
   symmetrize<N>(P);
 }
 

@@ -12,8 +12,9 @@
 //     byte-order mark before the first line is ignored.
 //   - Only the requested columns are parsed, as decimal numbers (std::from_chars syntax,
 //     plus an optional leading '+'); "nan", "inf", "-inf" (any case) give the IEEE values,
-//     since truth columns legitimately hold nan where the reference was lost. The other
-//     columns are only counted and may hold any text.
+//     since truth columns legitimately hold nan where the reference was lost. A value too
+//     small for a double reads as strtod gives it (0 or subnormal); one too large is an
+//     error. The other columns are only counted and may hold any text.
 //
 // Every problem with the data throws one CsvError that names the file, the line, the field
 // and what was expected (STYLE.md §4).

@@ -2,6 +2,7 @@
 // Rotations as unit quaternions, and the exponential chart of SO(3) that the filters use as
 // their tangent space (a rotation vector: axis · angle, rad).
 #include <Eigen/Core>
+#include <cmath>
 #include <Eigen/Geometry>
 
 namespace armtracker::so3 {
@@ -9,12 +10,47 @@ namespace armtracker::so3 {
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
+// Below this angle exp and log use series; their first dropped terms are < 1e-18 there.
+inline constexpr double kSeriesAngleRad = 0.25;
+
 // exp: rotation vector (rad) → unit quaternion, w ≥ 0 for |rotvec| ≤ π. Small angles use a
 // Taylor series (no trig): the per-sample gyro increments and sigma-point offsets are small.
-Quaterniond exp(const Vector3d& rotvec_rad);
+// Inline: the filters call it for every sigma point.
+inline Quaterniond exp(const Vector3d& rotvec_rad) {
+  const double t2 = rotvec_rad.squaredNorm();
+  double cos_half = 0.0;
+  double sin_half_over_theta = 0.0;
+  if (t2 < kSeriesAngleRad * kSeriesAngleRad) {
+    // cos(θ/2) and sin(θ/2)/θ to θ⁸.
+    cos_half = 1.0 - t2 / 8.0 * (1.0 - t2 / 48.0 * (1.0 - t2 / 120.0 * (1.0 - t2 / 224.0)));
+    sin_half_over_theta = 0.5 * (1.0 - t2 / 24.0 * (1.0 - t2 / 80.0 * (1.0 - t2 / 168.0 * (1.0 - t2 / 288.0))));
+  } else {
+    const double theta = std::sqrt(t2);
+    cos_half = std::cos(0.5 * theta);
+    sin_half_over_theta = std::sin(0.5 * theta) / theta;
+  }
+  return Quaterniond(cos_half, sin_half_over_theta * rotvec_rad.x(), sin_half_over_theta * rotvec_rad.y(),
+                     sin_half_over_theta * rotvec_rad.z());
+}
 
 // log: unit quaternion → rotation vector in [0, π] (q and -q give the same result).
-Vector3d log(const Quaterniond& q);
+inline Vector3d log(const Quaterniond& q) {
+  // q and -q are one rotation: take w ≥ 0 so the angle lies in [0, π].
+  const double sign = q.w() < 0.0 ? -1.0 : 1.0;
+  const double w = sign * q.w();
+  const Vector3d v = sign * q.vec();
+  const double s2 = v.squaredNorm();
+  double angle_over_s = 0.0;  // θ / |v| with θ = 2·atan2(|v|, w)
+  if (s2 < kSeriesAngleRad * kSeriesAngleRad * w * w) {
+    // atan(x)/x = 1 - x²/3 + x⁴/5 - x⁶/7 + x⁸/9 with x = |v|/w < 0.25.
+    const double x2 = s2 / (w * w);
+    angle_over_s = 2.0 / w * (1.0 - x2 * (1.0 / 3.0 - x2 * (1.0 / 5.0 - x2 * (1.0 / 7.0 - x2 / 9.0))));
+  } else {
+    const double s = std::sqrt(s2);
+    angle_over_s = 2.0 * std::atan2(s, w) / s;
+  }
+  return angle_over_s * v;
+}
 
 // Geodesic angle between two rotations, rad, in [0, π]; sign-invariant.
 double angleBetween(const Quaterniond& a, const Quaterniond& b);

@@ -72,6 +72,7 @@ class SampleClock {
  private:
   SampleClockParams params_;
   bool has_previous_ = false;
+  bool has_measured_period_ = false;
   double previous_t_s_ = 0.0;
   double period_estimate_s_ = params_.nominal_period_s;
 };
