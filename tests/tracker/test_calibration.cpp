@@ -245,13 +245,14 @@ TEST_CASE("Calibration: ellipsoid fit recovers hard iron and a rotated non-diago
   const cal::MagCalibrationResult result = cal::calibrateMagnetometer(readings);
   REQUIRE(result.status == cal::MagCalibrationStatus::kOk);
   const cal::MagCalibration& calibration = result.calibration;
-  // 0.3 µT noise over 600 readings leaves a centre error of a few 0.01 µT; 0.15 µT allows
-  // for the algebraic fit's lower efficiency than a geometric one.
+  // 0.3 µT noise over 600 readings leaves a centre error of ≲ 0.05 µT (seen across seeds);
+  // 0.15 µT is 3× that.
   CHECK((calibration.hard_iron_ut - planted.hard_iron_ut).norm() < 0.15);
   // W is the symmetric inverse of S up to scale: W S = (r / F) I with r / F = det(S)^(1/3).
   const double det_cbrt = std::cbrt(planted.soft_iron.determinant());
   const Matrix3d should_be_identity = calibration.soft_iron_correction * planted.soft_iron / det_cbrt;
-  // Relative noise 0.3/48 per reading, averaged over 600: errors ~3e-4; 3e-3 is ~10×.
+  // Relative noise 0.3/48 ≈ 0.6 % per reading; over 600 readings the entries err by ≲ 1.6e-3
+  // (seen across seeds); 3e-3 bounds that with margin.
   CHECK((should_be_identity - Matrix3d::Identity()).cwiseAbs().maxCoeff() < 3e-3);
   CHECK((calibration.soft_iron_correction - calibration.soft_iron_correction.transpose()).norm() < 1e-12);
   CHECK(calibration.soft_iron_correction.determinant() == doctest::Approx(1.0).epsilon(1e-9));
@@ -398,6 +399,9 @@ TEST_CASE("Calibration: accelerometer bias and scale recovered from six faces") 
   CHECK(result.rms_residual_mps2 < 1e-9);
   CHECK(result.reciprocal_condition > 0.5);
   CHECK(result.used_poses == 6);
+  // Gauss–Newton from a start within a few percent converges in a handful of steps (4 seen
+  // across seeds); many more means a wrong Jacobian that LM's damping merely survives.
+  CHECK(result.iterations <= 10);
 
   // A new pose, calibrated, reads g within the noise-limited accuracy above.
   const Vector3d up = Vector3d(0.5, -0.6, 0.62).normalized();
@@ -421,9 +425,11 @@ TEST_CASE("Calibration: accelerometer misalignment recovered from well-spread po
   params.model = cal::AccelModel::kBiasScaleMisalignment;
   const cal::AccelCalibrationResult result = cal::calibrateAccelerometer(poses, params);
   REQUIRE(result.status == cal::AccelCalibrationStatus::kOk);
-  // 24 random poses determine 9 unknowns less evenly than six faces: 3× the six-face bounds.
-  CHECK((result.calibration.bias_sensor_mps2 - planted.bias_mps2).cwiseAbs().maxCoeff() < 0.03);
-  CHECK((result.calibration.scale_misalignment - planted.scale).cwiseAbs().maxCoeff() < 3e-3);
+  // 24 random poses determine 9 unknowns less evenly than six faces determine 6 (reciprocal
+  // condition ~0.2 against ~0.85): 1.5–2× the six-face bounds.
+  CHECK((result.calibration.bias_sensor_mps2 - planted.bias_mps2).cwiseAbs().maxCoeff() < 0.015);
+  CHECK((result.calibration.scale_misalignment - planted.scale).cwiseAbs().maxCoeff() < 2e-3);
+  CHECK(result.iterations <= 20);  // 5–16 seen across seeds; see the six-face test
   CHECK(result.calibration.scale_misalignment(1, 0) == 0.0);  // upper triangular by construction
   // What is left is the pose means' noise (0.003 m/s² per axis).
   CHECK(result.rms_residual_mps2 < 0.01);

@@ -31,6 +31,7 @@ FieldMap fieldsOf(FilterConfig& c) {
   f["robust.unscented.beta"] = &r.unscented.beta;
   f["robust.unscented.kappa"] = &r.unscented.kappa;
   f["robust.gyro_noise_rad_per_sqrt_s"] = &r.gyro_noise_rad_per_sqrt_s;
+  f["robust.gyro_rate_noise_gain"] = &r.gyro_rate_noise_gain;
   f["robust.bias_walk_rad_s_per_sqrt_s"] = &r.bias_walk_rad_s_per_sqrt_s;
   f["robust.initial_attitude_std_rad"] = &r.initial_attitude_std_rad;
   f["robust.initial_bias_std_rad_s"] = &r.initial_bias_std_rad_s;

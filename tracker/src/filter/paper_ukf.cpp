@@ -23,7 +23,7 @@ void PaperUkfParams::validate() const {
 }
 
 PaperUkfModel::State PaperUkfModel::retract(const State& x, const Vec<6>& delta) {
-  return {so3::retractLeft(x.q_world_from_sensor, delta.head<3>()), x.rate_sensor_rad_s + delta.tail<3>()};
+  return {so3::exp(delta.head<3>()) * x.q_world_from_sensor, x.rate_sensor_rad_s + delta.tail<3>()};
 }
 
 Vec<6> PaperUkfModel::localCoordinates(const State& x, const State& y) {
@@ -68,7 +68,7 @@ void PaperUkf::initialize(const ImuSample& sample) {
 void PaperUkf::predict(double dt_s) {
   // Eq. (3): the attitude turns by ω Δt (sensor side, see the header); ω is constant.
   const auto process = [dt_s](const PaperUkfModel::State& x) {
-    return PaperUkfModel::State{(x.q_world_from_sensor * so3::exp(x.rate_sensor_rad_s * dt_s)).normalized(),
+    return PaperUkfModel::State{x.q_world_from_sensor * so3::exp(x.rate_sensor_rad_s * dt_s),
                                 x.rate_sensor_rad_s};
   };
   Mat<6, 6> q = Mat<6, 6>::Zero();

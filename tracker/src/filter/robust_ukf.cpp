@@ -17,6 +17,7 @@ void RobustUkfParams::validate() const {
   requireInRange("unscented.beta", unscented.beta, 0.0, 1e3);
   requireInRange("unscented.kappa", unscented.kappa, -6.0, 1e3, true);
   requirePositive("gyro_noise_rad_per_sqrt_s", gyro_noise_rad_per_sqrt_s);
+  requireInRange("gyro_rate_noise_gain", gyro_rate_noise_gain, 0.0, 1.0);
   requirePositive("bias_walk_rad_s_per_sqrt_s", bias_walk_rad_s_per_sqrt_s);
   requirePositive("initial_attitude_std_rad", initial_attitude_std_rad);
   requirePositive("initial_bias_std_rad_s", initial_bias_std_rad_s);
@@ -39,7 +40,7 @@ void RobustUkfParams::validate() const {
 }
 
 RobustUkfModel::State RobustUkfModel::retract(const State& x, const Vec<6>& delta) {
-  return {so3::retractLeft(x.q_world_from_sensor, delta.head<3>()), x.gyro_bias_sensor_rad_s + delta.tail<3>()};
+  return {so3::exp(delta.head<3>()) * x.q_world_from_sensor, x.gyro_bias_sensor_rad_s + delta.tail<3>()};
 }
 
 Vec<6> RobustUkfModel::localCoordinates(const State& x, const State& y) {
@@ -59,22 +60,27 @@ double dipOf(const Eigen::Vector3d& field_world) {
   return std::atan2(-field_world.z(), field_world.head<2>().norm());
 }
 
-// A linear correction with measurement matrix H, residual ν and noise R, whose gain rows
-// listed in `frozen` are forced to zero (a Schmidt "consider" update). Joseph form, so the
-// covariance stays right for the suboptimal gain.
+// A linear correction with measurement matrix H, residual ν and noise R, whose optimal gain
+// is projected by G: K = G K_opt (a Schmidt "consider" update when G removes directions of
+// the state this measurement must not move). The covariance uses
+// P' = P − K H P − P Hᵀ Kᵀ + K S Kᵀ, which equals the Joseph form for any gain, so it stays
+// right for the suboptimal one. Returns the NIS; applies nothing if NIS > nis_gate.
 template <int M>
 double linearCorrection(RobustUkfModel::State& x, Mat<6, 6>& P, const Mat<M, 6>& H, const Vec<M>& residual,
-                        const Mat<M, M>& R, const Vec<6>& keep_row, double nis_gate, bool* accepted) {
-  const Mat<M, M> S = H * P * H.transpose() + R;
-  const Eigen::LLT<Mat<M, M>> llt(S);
+                        const Mat<M, M>& R, const Mat<6, 6>& G, double nis_gate, bool* accepted) {
   *accepted = false;
-  if (llt.info() != Eigen::Success) return 0.0;
-  const double nis = residual.dot(llt.solve(residual));
+  const Mat<6, M> PHt = P * H.transpose();
+  const Mat<M, M> S = H * PHt + R;
+  if (Eigen::LLT<Mat<M, M>>(S).info() != Eigen::Success) return 0.0;
+  const Mat<M, M> S_inverse = S.inverse();
+  const double nis = residual.dot(S_inverse * residual);
   if (nis > nis_gate) return nis;
-  const Mat<6, M> K = keep_row.asDiagonal() * llt.solve(H * P).transpose();
-  x = RobustUkfModel::retract(x, K * residual);
-  const Mat<6, 6> I_KH = Mat<6, 6>::Identity() - K * H;
-  P = I_KH * P * I_KH.transpose() + K * R * K.transpose();
+  const Mat<6, M> K = G * (PHt * S_inverse);
+  x = RobustUkfModel::normalize(RobustUkfModel::retract(x, K * residual));
+  const Mat<6, M> KS = K * S;
+  P.noalias() -= K * PHt.transpose();
+  P.noalias() -= PHt * K.transpose();
+  P.noalias() += KS * K.transpose();
   ukf::symmetrize<6>(P);
   *accepted = true;
   return nis;
@@ -85,6 +91,7 @@ double linearCorrection(RobustUkfModel::State& x, Mat<6, 6>& P, const Mat<M, 6>&
 RobustUkf::RobustUkf(const RobustUkfParams& params) : params_(params) {
   params_.validate();
   weights_ = ukf::SigmaWeights<6>::make(params_.unscented);
+  attitude_weights_ = ukf::SigmaWeights<3>::make(params_.unscented);
   reset();
 }
 
@@ -130,12 +137,17 @@ void RobustUkf::initialize(const ImuSample& sample) {
 void RobustUkf::predict(const Eigen::Vector3d& gyro_sensor_rad_s, double dt_s) {
   const auto process = [&gyro_sensor_rad_s, dt_s](const RobustUkfModel::State& x) {
     return RobustUkfModel::State{
-        (x.q_world_from_sensor * so3::exp((gyro_sensor_rad_s - x.gyro_bias_sensor_rad_s) * dt_s)).normalized(),
+        x.q_world_from_sensor * so3::exp((gyro_sensor_rad_s - x.gyro_bias_sensor_rad_s) * dt_s),
         x.gyro_bias_sensor_rad_s};
   };
   Mat<6, 6> Q = Mat<6, 6>::Zero();
   // Isotropic gyro noise in the sensor frame is isotropic in the world frame too.
+  const double rate_rad_s = (gyro_sensor_rad_s - state_.x.gyro_bias_sensor_rad_s).norm();
+  const double scale_noise = params_.gyro_rate_noise_gain * rate_rad_s;
   Q.diagonal().head<3>().setConstant(params_.gyro_noise_rad_per_sqrt_s * params_.gyro_noise_rad_per_sqrt_s * dt_s);
+  // The rate-proportional part goes on the tilt axes only: there gravity corrects it
+  // quickly; about the vertical it would hand the (less trustworthy) field a faster gain.
+  Q.diagonal().head<2>().array() += scale_noise * scale_noise * dt_s;
   Q.diagonal().tail<3>().setConstant(params_.bias_walk_rad_s_per_sqrt_s * params_.bias_walk_rad_s_per_sqrt_s * dt_s);
   if (!ukf::predict<RobustUkfModel>(state_.x, state_.covariance, weights_, process, Q)) repairCovariance();
   state_.q_inertial_from_sensor =
@@ -166,7 +178,9 @@ void RobustUkf::correctAccel(const Eigen::Vector3d& accel_sensor_mps2, double dt
   const auto up_in_sensor = [](const RobustUkfModel::State& x) -> Vec<3> {
     return x.q_world_from_sensor.conjugate() * Eigen::Vector3d::UnitZ();
   };
-  const auto innovation = ukf::innovate<RobustUkfModel, 3>(state_.x, state_.covariance, weights_, up_in_sensor, z, R);
+  // Gravity's direction depends on the attitude alone: the transform runs on its marginal.
+  const auto innovation =
+      ukf::innovateMarginal<RobustUkfModel, 3, 3>(state_.x, state_.covariance, attitude_weights_, up_in_sensor, z, R);
   if (!innovation.valid) return;
   ukf::applyCorrection<RobustUkfModel, 3>(state_.x, state_.covariance, innovation);
   diagnostics_.accel_nis = innovation.nis;
@@ -232,11 +246,16 @@ void RobustUkf::correctMag(const Eigen::Vector3d& mag_sensor, const Eigen::Vecto
   residual(0) = so3::wrapAngle(0.0 - so3::headingAboutUp(field_world));
   Mat<1, 1> R;
   R(0, 0) = params_.mag_heading_noise_rad * params_.mag_heading_noise_rad;
-  Vec<6> keep_row;
-  keep_row << 0.0, 0.0, 1.0, 1.0, 1.0, 1.0;
+  // The field may turn the estimate about the vertical and correct the gyro bias along the
+  // vertical (the component that heading drift reveals), nothing else: a disturbance that
+  // slips through can then never tilt the inclination, not even later through the bias.
+  const Eigen::Vector3d up_sensor = state_.x.q_world_from_sensor.conjugate() * Eigen::Vector3d::UnitZ();
+  Mat<6, 6> G = Mat<6, 6>::Zero();
+  G(2, 2) = 1.0;
+  G.bottomRightCorner<3, 3>() = up_sensor * up_sensor.transpose();
   bool accepted = false;
   diagnostics_.mag_nis =
-      linearCorrection<1>(state_.x, state_.covariance, H, residual, R, keep_row, params_.mag_nis_gate, &accepted);
+      linearCorrection<1>(state_.x, state_.covariance, H, residual, R, G, params_.mag_nis_gate, &accepted);
   diagnostics_.heading_innovation_rad = residual(0);
   diagnostics_.mag_used = accepted;
   if (!accepted) {
@@ -264,7 +283,7 @@ void RobustUkf::correctRest(const Eigen::Vector3d& gyro_sensor_rad_s, const Eige
   const Vec<3> residual = state_.rest_gyro_lp_rad_s - state_.x.gyro_bias_sensor_rad_s;
   const Mat<3, 3> R = Mat<3, 3>::Identity() * (params_.rest_bias_noise_rad_s * params_.rest_bias_noise_rad_s);
   bool accepted = false;
-  linearCorrection<3>(state_.x, state_.covariance, H, residual, R, Vec<6>::Ones(), 1e300, &accepted);
+  linearCorrection<3>(state_.x, state_.covariance, H, residual, R, Mat<6, 6>::Identity(), 1e300, &accepted);
 }
 
 void RobustUkf::update(const ImuSample& sample) {

@@ -25,10 +25,13 @@ struct PaperUkfParams {
   // Process noise v_t (eq. (1)), continuous densities: Q = σ² Δt per axis.
   double attitude_noise_rad_per_sqrt_s = 0.01;    // on q; > 0
   double rate_noise_rad_s_per_sqrt_s = 5.0;       // ω random walk ("medium accelerations"); > 0
-  // Measurement noise w_t (eq. (2)), standard deviations per axis.
+  // Measurement noise w_t (eq. (2)), standard deviations per axis. The paper gives no
+  // values; these are the best of a coarse grid on the BROAD trials (README), so that the
+  // comparison with the default filter is fair. The large ones stand for what eq. (4) does
+  // not model: linear acceleration and magnetic disturbances.
   double gyro_noise_rad_s = 0.02;   // > 0
-  double accel_noise_mps2 = 0.8;    // > 0; also absorbs linear acceleration
-  double mag_noise_ut = 3.0;        // > 0; in the magnetometer's unit
+  double accel_noise_mps2 = 4.0;    // > 0
+  double mag_noise_ut = 30.0;       // > 0; in the magnetometer's unit (µT here)
   // Initial uncertainty.
   double initial_attitude_std_rad = 0.2;  // > 0
   double initial_rate_std_rad_s = 0.5;    // > 0
@@ -47,7 +50,9 @@ struct PaperUkfModel {
     Eigen::Vector3d rate_sensor_rad_s = Eigen::Vector3d::Zero();
   };
   static constexpr int kDim = 6;
+  // x ⊕ δ = (exp(δθ) ⊗ q, second + δ₂); not renormalised (see normalize).
   static State retract(const State& x, const ukf::Vec<6>& delta);
+  static State normalize(const State& x) { return {x.q_world_from_sensor.normalized(), x.rate_sensor_rad_s}; }
   static ukf::Vec<6> localCoordinates(const State& x, const State& y);
 };
 

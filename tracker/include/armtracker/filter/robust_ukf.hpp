@@ -31,7 +31,10 @@ struct RobustUkfParams {
   ukf::UnscentedParams unscented{};
   // Process noise. Gyro angle random walk plus what the strapdown model misses (scale and
   // axis errors in fast rotation), rad/√s; > 0.
-  double gyro_noise_rad_per_sqrt_s = 0.004;
+  double gyro_noise_rad_per_sqrt_s = 0.0015;
+  // Rate-proportional process noise for the gyro's scale-factor and axis errors, which grow
+  // with the rate: σ = gain · |ω| adds to the density above, rad/√s per rad/s; ≥ 0.
+  double gyro_rate_noise_gain = 0.005;
   // Gyro bias random walk, rad/s/√s; > 0.
   double bias_walk_rad_s_per_sqrt_s = 2e-5;
   double initial_attitude_std_rad = 0.1;     // after the acc+mag initialisation; > 0
@@ -39,14 +42,14 @@ struct RobustUkfParams {
 
   // Accelerometer. Time constant of the (2nd-order Butterworth) low-pass in the gyro-fixed
   // frame, s; 0 uses the raw reading. [0, 60]
-  double accel_lowpass_s = 3.0;
+  double accel_lowpass_s = 2.0;
   // Std of the measured gravity direction (unit vector, ≈ rad), at ‖a‖ = g; > 0.
-  double accel_direction_noise = 0.02;
+  double accel_direction_noise = 0.03;
   // Added std per unit of |‖a‖ − g| / g (adaptive R for rapid accelerations); ≥ 0.
   double accel_norm_noise_gain = 1.0;
 
   // Magnetometer heading update. Std of the heading measurement, rad; > 0.
-  double mag_heading_noise_rad = 0.15;
+  double mag_heading_noise_rad = 0.6;
   // A field is disturbed when its norm differs from the reference by more than this
   // fraction, or its dip by more than mag_dip_threshold_rad. (0, 1], (0, π/2].
   double mag_norm_threshold = 0.1;
@@ -56,7 +59,7 @@ struct RobustUkfParams {
   double mag_test_lowpass_s = 0.05;
   // After a disturbance, the field must stay consistent this long before it is used again:
   // a field that passes the norm and dip tests only now and then is still disturbed. [0, 60]
-  double mag_settle_s = 1.0;
+  double mag_settle_s = 0.3;
   // A new, self-consistent field becomes the reference after this much time in motion, s.
   double mag_new_field_s = 20.0;
   double mag_new_field_min_rate_rad_s = 20.0 * 3.14159265358979323846 / 180.0;  // "in motion"
@@ -83,7 +86,9 @@ struct RobustUkfModel {
     Eigen::Vector3d gyro_bias_sensor_rad_s = Eigen::Vector3d::Zero();
   };
   static constexpr int kDim = 6;  // [δθ_world (left perturbation), δb]
+  // x ⊕ δ = (exp(δθ) ⊗ q, second + δ₂); not renormalised (see normalize).
   static State retract(const State& x, const ukf::Vec<6>& delta);
+  static State normalize(const State& x) { return {x.q_world_from_sensor.normalized(), x.gyro_bias_sensor_rad_s}; }
   static ukf::Vec<6> localCoordinates(const State& x, const State& y);
 };
 
@@ -152,7 +157,8 @@ class RobustUkf final : public OrientationFilter {
   void repairCovariance();
 
   RobustUkfParams params_;
-  ukf::SigmaWeights<6> weights_;
+  ukf::SigmaWeights<6> weights_;           // the full state (predict)
+  ukf::SigmaWeights<3> attitude_weights_;  // its attitude marginal (accelerometer)
   RobustUkfState state_;
   RobustUkfDiagnostics diagnostics_;
 };

@@ -6,6 +6,7 @@
 //   static constexpr int kDim = N;            // tangent-space dimension
 //   static State retract(const State&, const Vector<N>&);          // x ⊕ δ
 //   static Vector<N> localCoordinates(const State& x, const State& y);  // y ⊖ x
+//   static State normalize(const State&);     // back onto the manifold after rounding
 // and the caller passes the process f(x) and measurement h(x) as callables. Sigma points are
 // drawn in the tangent space at the mean, so a quaternion stays on the unit sphere and its
 // mean is a proper (iterated, intrinsic) mean — never an additive transform on four
@@ -63,9 +64,10 @@ bool sigmaOffsets(const Mat<N, N>& P, double spread, Mat<N, 2 * N>& offsets) {
 
 // Intrinsic weighted mean of points on the manifold: Gauss–Newton in the tangent space,
 // started at `guess` (the image of the central sigma point). Also returns each point's
-// tangent deviation from the mean, which the covariance needs. The deviations of the last
-// iteration, shifted by its step, are exact to O(|step|·|deviation|); the loop stops once
-// |step| < 1e-9 rad, so that is below 1e-11 of the spread.
+// tangent deviation from the mean, which the covariance needs. Each iteration shrinks the
+// step by about the squared sigma spread (≪ 1), so the loop stops once a step is below
+// 1e-6: what remains is orders of magnitude below the filter's resolution, and the
+// deviations of that iteration, shifted by its step, are exact to O(|step|·|deviation|).
 template <class Model, std::size_t K>
 typename Model::State manifoldMean(const std::array<typename Model::State, K>& points,
                                    const SigmaWeights<Model::kDim>& w, const typename Model::State& guess,
@@ -77,7 +79,7 @@ typename Model::State manifoldMean(const std::array<typename Model::State, K>& p
     for (std::size_t i = 1; i < K; ++i) step += w.other * deviations[i];
     mean = Model::retract(mean, step);
     for (auto& d : deviations) d -= step;
-    if (step.squaredNorm() < 1e-18) break;
+    if (step.squaredNorm() < 1e-12) break;
   }
   return mean;
 }
@@ -99,6 +101,8 @@ bool predict(typename Model::State& x, Mat<Model::kDim, Model::kDim>& P, const S
   constexpr int N = Model::kDim;
   Mat<N, 2 * N> offsets;
   if (!sigmaOffsets<N>(P, w.spread, offsets)) return false;
+  // Model::retract need not renormalise (sigma points are temporaries); the mean is
+  // renormalised by Model::normalize once.
   std::array<typename Model::State, 2 * N + 1> propagated;
   propagated[0] = f(x);
   for (int i = 0; i < 2 * N; ++i) propagated[i + 1] = f(Model::retract(x, offsets.col(i)));
@@ -108,7 +112,7 @@ bool predict(typename Model::State& x, Mat<Model::kDim, Model::kDim>& P, const S
   cov.noalias() += w.cov0 * deviations[0] * deviations[0].transpose();
   for (int i = 1; i <= 2 * N; ++i) cov.noalias() += w.other * deviations[i] * deviations[i].transpose();
   symmetrize<N>(cov);
-  x = mean;
+  x = Model::normalize(mean);
   P = cov;
   return true;
 }
@@ -148,10 +152,57 @@ Innovation<Model::kDim, M> innovate(const typename Model::State& x, const Mat<Mo
     if (i > 0) out.cross.noalias() += weight * offsets.col(i - 1) * dz.transpose();
   }
   out.residual = z - z_mean;
-  Eigen::LLT<Mat<M, M>> llt(out.covariance);
-  if (llt.info() != Eigen::Success) return out;
-  out.nis = out.residual.dot(llt.solve(out.residual));
-  out.gain = llt.solve(out.cross.transpose()).transpose();
+  // Positive definiteness from the Cholesky factor; S⁻¹ in closed form for the small fixed
+  // sizes used here (Eigen's cofactor inverse, far cheaper than blocked triangular solves).
+  if (Eigen::LLT<Mat<M, M>>(out.covariance).info() != Eigen::Success) return out;
+  const Mat<M, M> s_inverse = out.covariance.inverse();
+  out.nis = out.residual.dot(s_inverse * out.residual);
+  out.gain.noalias() = out.cross * s_inverse;
+  out.valid = true;
+  return out;
+}
+
+// The same, for a measurement that depends only on the first K tangent coordinates (the
+// attitude, say, and not the gyro bias): the unscented transform runs on that K-dimensional
+// marginal (2K + 1 points drawn from P_kk, with weights made for dimension K), and the rest
+// of the state's cross-covariance follows by linear regression on those coordinates,
+// P_rz = P_rk P_kk⁻¹ P_kz — exact for a Gaussian state, whose rest is linear in the first
+// K coordinates plus independent noise. `h` sees states retracted in those K coordinates only.
+template <class Model, int K, int M, class Measure>
+Innovation<Model::kDim, M> innovateMarginal(const typename Model::State& x, const Mat<Model::kDim, Model::kDim>& P,
+                                            const SigmaWeights<K>& w, Measure&& h, const Vec<M>& z,
+                                            const Mat<M, M>& R) {
+  constexpr int N = Model::kDim;
+  static_assert(K < N, "a marginal of fewer coordinates than the state");
+  Innovation<N, M> out;
+  const Mat<K, K> P_kk = P.template topLeftCorner<K, K>();
+  Mat<K, 2 * K> offsets;
+  if (!sigmaOffsets<K>(P_kk, w.spread, offsets)) return out;
+  std::array<Vec<M>, 2 * K + 1> predicted;
+  predicted[0] = h(x);
+  Vec<N> delta = Vec<N>::Zero();
+  for (int i = 0; i < 2 * K; ++i) {
+    delta.template head<K>() = offsets.col(i);
+    predicted[i + 1] = h(Model::retract(x, delta));
+  }
+  Vec<M> z_mean = w.mean0 * predicted[0];
+  for (int i = 1; i <= 2 * K; ++i) z_mean += w.other * predicted[i];
+  out.covariance = R;
+  Mat<K, M> cross_k = Mat<K, M>::Zero();
+  for (int i = 0; i <= 2 * K; ++i) {
+    const Vec<M> dz = predicted[i] - z_mean;
+    const double weight = i == 0 ? w.cov0 : w.other;
+    out.covariance.noalias() += weight * dz * dz.transpose();
+    if (i > 0) cross_k.noalias() += weight * offsets.col(i - 1) * dz.transpose();
+  }
+  out.cross.template topRows<K>() = cross_k;
+  out.cross.template bottomRows<N - K>().noalias() =
+      P.template bottomLeftCorner<N - K, K>() * (P_kk.inverse() * cross_k);
+  out.residual = z - z_mean;
+  if (Eigen::LLT<Mat<M, M>>(out.covariance).info() != Eigen::Success) return out;
+  const Mat<M, M> s_inverse = out.covariance.inverse();
+  out.nis = out.residual.dot(s_inverse * out.residual);
+  out.gain.noalias() = out.cross * s_inverse;
   out.valid = true;
   return out;
 }
@@ -161,7 +212,7 @@ template <class Model, int M>
 void applyCorrection(typename Model::State& x, Mat<Model::kDim, Model::kDim>& P,
                      const Innovation<Model::kDim, M>& innovation) {
   constexpr int N = Model::kDim;
-  x = Model::retract(x, innovation.gain * innovation.residual);
+  x = Model::normalize(Model::retract(x, innovation.gain * innovation.residual));
   // K S Kᵀ = Pxz Kᵀ.
   P.noalias() -= innovation.cross * innovation.gain.transpose();
   symmetrize<N>(P);

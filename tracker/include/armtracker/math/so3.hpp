@@ -10,8 +10,11 @@ namespace armtracker::so3 {
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
-// Below this angle exp and log use series; their first dropped terms are < 1e-18 there.
-inline constexpr double kSeriesAngleRad = 0.25;
+// exp uses its series below this angle (first dropped term θ¹⁰/(2¹⁰·10!) < 3e-16 there), log
+// below this ratio |v|/w = tan(θ/2) (first dropped term x¹⁰/11 < 1e-18 there). The sigma-point
+// offsets and most per-sample increments fall below both.
+inline constexpr double kExpSeriesAngleRad = 0.25;
+inline constexpr double kLogSeriesRatio = 0.02;
 
 // exp: rotation vector (rad) → unit quaternion, w ≥ 0 for |rotvec| ≤ π. Small angles use a
 // Taylor series (no trig): the per-sample gyro increments and sigma-point offsets are small.
@@ -20,7 +23,7 @@ inline Quaterniond exp(const Vector3d& rotvec_rad) {
   const double t2 = rotvec_rad.squaredNorm();
   double cos_half = 0.0;
   double sin_half_over_theta = 0.0;
-  if (t2 < kSeriesAngleRad * kSeriesAngleRad) {
+  if (t2 < kExpSeriesAngleRad * kExpSeriesAngleRad) {
     // cos(θ/2) and sin(θ/2)/θ to θ⁸.
     cos_half = 1.0 - t2 / 8.0 * (1.0 - t2 / 48.0 * (1.0 - t2 / 120.0 * (1.0 - t2 / 224.0)));
     sin_half_over_theta = 0.5 * (1.0 - t2 / 24.0 * (1.0 - t2 / 80.0 * (1.0 - t2 / 168.0 * (1.0 - t2 / 288.0))));
@@ -41,8 +44,8 @@ inline Vector3d log(const Quaterniond& q) {
   const Vector3d v = sign * q.vec();
   const double s2 = v.squaredNorm();
   double angle_over_s = 0.0;  // θ / |v| with θ = 2·atan2(|v|, w)
-  if (s2 < kSeriesAngleRad * kSeriesAngleRad * w * w) {
-    // atan(x)/x = 1 - x²/3 + x⁴/5 - x⁶/7 + x⁸/9 with x = |v|/w < 0.25.
+  if (s2 < kLogSeriesRatio * kLogSeriesRatio * w * w) {
+    // atan(x)/x = 1 - x²/3 + x⁴/5 - x⁶/7 + x⁸/9 with x = |v|/w < 0.02.
     const double x2 = s2 / (w * w);
     angle_over_s = 2.0 / w * (1.0 - x2 * (1.0 / 3.0 - x2 * (1.0 / 5.0 - x2 * (1.0 / 7.0 - x2 / 9.0))));
   } else {

@@ -1,0 +1,157 @@
+// The armtracker executable end to end: exit codes, the messages a user sees, and the
+// files it writes. Runs the real binary in a shell, on files made in a temporary folder.
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Result run(const std::string& arguments) {
+  const std::string command = std::string(ARMTRACKER_EXE) + " " + arguments + " 2>&1";
+  Result result;
+  FILE* pipe = popen(command.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) result.output += buffer.data();
+  const int raw = pclose(pipe);
+  result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return result;
+}
+
+class TempDir {
+ public:
+  TempDir() : path_(fs::temp_directory_path() / ("armtracker-cli-" + std::to_string(::getpid()))) {
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  fs::path write(const std::string& name, const std::string& text) const {
+    const fs::path file = path_ / name;
+    std::ofstream(file) << text;
+    return file;
+  }
+  fs::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  fs::path path_;
+};
+
+const char* const kHeader = "t,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z\n";
+
+std::string staticRows(int count) {
+  std::ostringstream rows;
+  for (int i = 0; i < count; ++i) rows << i * 0.01 << ",0.001,-0.002,0.0005,0.1,0.2,9.8,0,25,-43\n";
+  return rows.str();
+}
+
+}  // namespace
+
+TEST_CASE("cli: --help lists the subcommands, and each subcommand has its own --help") {
+  const Result overview = run("--help");
+  CHECK(overview.status == 0);
+  CHECK(overview.output.find("estimate") != std::string::npos);
+  CHECK(overview.output.find("bench") != std::string::npos);
+  const Result estimate_help = run("estimate --help");
+  CHECK(estimate_help.status == 0);
+  CHECK(estimate_help.output.find("--imu IN.csv") != std::string::npos);
+  CHECK(estimate_help.output.find("--filter NAME") != std::string::npos);
+  const Result unknown = run("frobnicate");
+  CHECK(unknown.status == 2);
+  CHECK(unknown.output.find("unknown command 'frobnicate'") != std::string::npos);
+}
+
+TEST_CASE("cli: estimate writes one quaternion row per input sample") {
+  TempDir dir;
+  const fs::path in = dir.write("in.csv", std::string("# a comment\n") + kHeader + staticRows(300));
+  for (const char* filter : {"robust", "paper", "madgwick"}) {
+    const fs::path out = dir / (std::string("out_") + filter + ".csv");
+    const Result r = run("estimate --imu " + in.string() + " --out " + out.string() + " --filter " + filter);
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    std::ifstream file(out);
+    std::string line;
+    std::getline(file, line);
+    CHECK(line == "t,q_w,q_x,q_y,q_z");
+    int rows = 0;
+    while (std::getline(file, line)) {
+      if (!line.empty()) ++rows;
+      CHECK(line.find("nan") == std::string::npos);
+    }
+    CHECK(rows == 300);
+  }
+}
+
+TEST_CASE("cli: a bad CSV stops with exit status 2 and names the file, line and column") {
+  TempDir dir;
+  struct Case {
+    const char* name;
+    std::string text;
+    const char* expected;
+  };
+  const Case cases[] = {
+      {"missing_column.csv", "t,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y\n0,0,0,0,0,0,9.8,0,25\n", "mag_z"},
+      {"bad_number.csv", std::string(kHeader) + staticRows(3) + "0.03,0.1,abc,0,0,0,9.8,0,25,-43\n", ":5:3"},
+      {"short_line.csv", std::string(kHeader) + staticRows(2) + "0.02,0.1,0.2\n", ":4"},
+  };
+  for (const Case& c : cases) {
+    const fs::path in = dir.write(c.name, c.text);
+    const Result r = run("estimate --imu " + in.string() + " --out " + (dir / "out.csv").string());
+    INFO(c.name << ": " << r.output);
+    CHECK(r.status == 2);
+    CHECK(r.output.find(c.name) != std::string::npos);
+    CHECK(r.output.find(c.expected) != std::string::npos);
+  }
+  const Result missing = run("estimate --imu " + (dir / "nope.csv").string() + " --out " + (dir / "out.csv").string());
+  CHECK(missing.status == 2);
+  CHECK(missing.output.find("nope.csv") != std::string::npos);
+}
+
+TEST_CASE("cli: usage mistakes exit 2 with the reason and the usage") {
+  TempDir dir;
+  const fs::path in = dir.write("in.csv", std::string(kHeader) + staticRows(5));
+  const Result no_out = run("estimate --imu " + in.string());
+  CHECK(no_out.status == 2);
+  CHECK(no_out.output.find("missing required option --out") != std::string::npos);
+  CHECK(no_out.output.find("usage: armtracker estimate") != std::string::npos);
+  const Result bad_filter = run("estimate --imu " + in.string() + " --out x.csv --filter kalman9000");
+  CHECK(bad_filter.status == 2);
+  CHECK(bad_filter.output.find("kalman9000") != std::string::npos);
+  const fs::path params = dir.write("p.txt", "robust.no_such_field = 3\n");
+  const Result bad_params = run("estimate --imu " + in.string() + " --out x.csv --params " + params.string());
+  CHECK(bad_params.status == 2);
+  CHECK(bad_params.output.find("p.txt:1: unknown parameter 'robust.no_such_field'") != std::string::npos);
+  const Result bad_bench = run("bench broad " + (dir / "no_such_dir").string());
+  CHECK(bad_bench.status == 2);
+}
+
+TEST_CASE("cli: rejected readings are reported, and the output stays finite") {
+  TempDir dir;
+  std::string text = std::string(kHeader) + staticRows(100);
+  text += "1.0,nan,0,0,0.1,0.2,9.8,0,25,-43\n";
+  text += "1.01,0,0,0,inf,0.2,9.8,0,25,-43\n";
+  const fs::path in = dir.write("nan.csv", text);
+  const fs::path out = dir / "out.csv";
+  const Result r = run("estimate --imu " + in.string() + " --out " + out.string());
+  INFO(r.output);
+  CHECK(r.status == 0);
+  CHECK(r.output.find("rejected 1 gyro, 1 accel") != std::string::npos);
+  std::ifstream file(out);
+  std::stringstream content;
+  content << file.rdbuf();
+  CHECK(content.str().find("nan") == std::string::npos);
+}
