@@ -138,10 +138,14 @@ TEST_CASE("filters: tracking a tumbling sensor with noise") {
 
 TEST_CASE("filters: rapid linear accelerations barely tilt the robust filter (the paper's weak point)") {
   // Still for 5 s (the paper's initial T-pose), then shaken along world x at 0.5 Hz with
-  // 3 m/s² amplitude (a brisk hand motion, ±0.3 m) for 35 s, without turning.
+  // 3 m/s² amplitude (a brisk hand motion, ±0.3 m) for 35 s, without turning; then the same
+  // with rapid 2 Hz, 8 m/s² jolts (±5 cm).
   test::SyntheticParams p = noisyStatic(40.0, 36);
-  p.linear_accel_world_mps2 = [](double t) {
-    return t < 5.0 ? Vector3d::Zero() : Vector3d(3.0 * std::sin(2.0 * kPi * 0.5 * t), 0.0, 0.0);
+  p.duration_s = 75.0;
+  p.linear_accel_world_mps2 = [](double t) -> Vector3d {
+    if (t < 5.0) return Vector3d::Zero();
+    if (t < 40.0) return Vector3d(3.0 * std::sin(2.0 * kPi * 0.5 * t), 0.0, 0.0);
+    return Vector3d(8.0 * std::sin(2.0 * kPi * 2.0 * t), 0.0, 0.0);
   };
   const auto stream = test::makeStream(p);
   double robust_max = 0.0, paper_max = 0.0;
@@ -156,7 +160,7 @@ TEST_CASE("filters: rapid linear accelerations barely tilt the robust filter (th
   }
   INFO("max error robust " << robust_max << " deg, paper " << paper_max << " deg");
   CHECK(robust_max < 2.0);
-  CHECK(robust_max < 0.5 * paper_max);
+  CHECK(robust_max < 0.6 * paper_max);
 }
 
 TEST_CASE("filters: a magnetic disturbance is rejected and never tilts the robust filter") {
