@@ -4,6 +4,8 @@
 
 #include <random>
 
+#include "armtracker/sensors/imu_sample.hpp"
+
 #include "armtracker/filter/robust_ukf.hpp"
 #include "armtracker/filter/unscented.hpp"
 #include "armtracker/math/so3.hpp"
@@ -130,4 +132,51 @@ TEST_CASE("unscented: a covariance that is not positive definite is reported, no
   const auto innovation = ukf::innovate<EuclideanModel, 1>(
       x, P, w, [](const Vec<4>& s) -> Vec<1> { return s.head<1>(); }, Vec<1>::Zero(), Mat<1, 1>::Identity());
   CHECK_FALSE(innovation.valid);
+}
+
+TEST_CASE("unscented: the robust filter's bias-marginal predict equals the full 13-point transform") {
+  // A state with real cross-covariance between attitude and bias: 20 s of tumbling.
+  RobustUkfParams params;
+  params.gyro_rate_noise_gain = 0.0;  // Q is then the plain diagonal below
+  params.unscented.alpha = 0.5;       // a wide spread, so second-order effects show
+  RobustUkf filter(params);
+  std::mt19937 rng(25);
+  std::normal_distribution<double> n(0.0, 1.0);
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+  for (int i = 0; i < 2000; ++i) {
+    const double t = 0.01 * i;
+    const Eigen::Vector3d rate(std::sin(t), 0.7 * std::cos(0.5 * t), 1.2 * std::sin(0.3 * t));
+    q = (q * so3::exp(rate * 0.01)).normalized();
+    ImuSample s;
+    s.t_s = t;
+    s.gyro_sensor_rad_s = rate + Eigen::Vector3d(0.01, 0.0, -0.01) + 0.003 * Eigen::Vector3d(n(rng), n(rng), n(rng));
+    s.accel_sensor_mps2 = q.conjugate() * Eigen::Vector3d(0, 0, 9.81);
+    s.mag_sensor_ut = q.conjugate() * Eigen::Vector3d(0, 20, -40);
+    filter.update(s);
+  }
+  auto state = filter.state();
+  state.covariance.bottomRightCorner<3, 3>() *= 1e4;  // a bias uncertainty of ~0.05 rad/s
+  state.covariance.topRightCorner<3, 3>() *= 1e2;
+  state.covariance.bottomLeftCorner<3, 3>() *= 1e2;
+  REQUIRE(Eigen::LLT<Mat<6, 6>>(state.covariance).info() == Eigen::Success);
+  filter.setState(state);
+
+  const Eigen::Vector3d gyro(2.0, -1.0, 3.0);
+  const double dt = 0.01;
+  auto x_full = state.x;
+  Mat<6, 6> P_full = state.covariance;
+  Mat<6, 6> Q = Mat<6, 6>::Zero();
+  Q.diagonal().head<3>().setConstant(params.gyro_noise_rad_per_sqrt_s * params.gyro_noise_rad_per_sqrt_s * dt);
+  Q.diagonal().tail<3>().setConstant(params.bias_walk_rad_s_per_sqrt_s * params.bias_walk_rad_s_per_sqrt_s * dt);
+  const auto process = [&](const RobustUkfModel::State& s) {
+    return RobustUkfModel::State{s.q_world_from_sensor * so3::exp((gyro - s.gyro_bias_sensor_rad_s) * dt),
+                                 s.gyro_bias_sensor_rad_s};
+  };
+  REQUIRE(ukf::predict<RobustUkfModel>(x_full, P_full, ukf::SigmaWeights<6>::make(params.unscented), process, Q));
+  filter.predict(gyro, dt);
+  // Equal up to the second-order BCH term δθ × g / 2 that the marginal form neglects. With
+  // this (inflated) bias uncertainty g ~ 5e-4 rad and δθ ~ 1e-2 rad, so the means may differ
+  // by ~1e-6 rad (measured 4e-7) — far below one step's process noise, 1.5e-4 rad.
+  CHECK(so3::angleBetween(filter.state().x.q_world_from_sensor, x_full.q_world_from_sensor) < 2e-6);
+  CHECK((filter.state().covariance - P_full).norm() < 1e-4 * P_full.norm());
 }

@@ -113,8 +113,9 @@ double sphereCoverageFraction(std::span<const Eigen::Vector3d> vectors) {
     const double z = v.z() / norm;
     const int band = std::clamp(static_cast<int>(std::floor((z + 1.0) * 0.5 * kCoverageBands)), 0, kCoverageBands - 1);
     const double azimuth_rad = std::atan2(v.y(), v.x());  // (-π, π]
-    const int sector = std::clamp(static_cast<int>(std::floor((azimuth_rad + kPi) / (2.0 * kPi) * kCoverageAzimuthSectors)),
-                                  0, kCoverageAzimuthSectors - 1);
+    const double turns = (azimuth_rad + kPi) / (2.0 * kPi);  // [0, 1]
+    const int sector =
+        std::clamp(static_cast<int>(std::floor(turns * kCoverageAzimuthSectors)), 0, kCoverageAzimuthSectors - 1);
     hit[static_cast<std::size_t>(band * kCoverageAzimuthSectors + sector)] = true;
   }
   const auto count = std::count(hit.begin(), hit.end(), true);

@@ -90,7 +90,6 @@ double linearCorrection(RobustUkfModel::State& x, Mat<6, 6>& P, const Mat<M, 6>&
 
 RobustUkf::RobustUkf(const RobustUkfParams& params) : params_(params) {
   params_.validate();
-  weights_ = ukf::SigmaWeights<6>::make(params_.unscented);
   attitude_weights_ = ukf::SigmaWeights<3>::make(params_.unscented);
   reset();
 }
@@ -135,24 +134,59 @@ void RobustUkf::initialize(const ImuSample& sample) {
 }
 
 void RobustUkf::predict(const Eigen::Vector3d& gyro_sensor_rad_s, double dt_s) {
-  const auto process = [&gyro_sensor_rad_s, dt_s](const RobustUkfModel::State& x) {
-    return RobustUkfModel::State{
-        x.q_world_from_sensor * so3::exp((gyro_sensor_rad_s - x.gyro_bias_sensor_rad_s) * dt_s),
-        x.gyro_bias_sensor_rad_s};
-  };
-  Mat<6, 6> Q = Mat<6, 6>::Zero();
-  // Isotropic gyro noise in the sensor frame is isotropic in the world frame too.
-  const double rate_rad_s = (gyro_sensor_rad_s - state_.x.gyro_bias_sensor_rad_s).norm();
-  const double scale_noise = params_.gyro_rate_noise_gain * rate_rad_s;
-  Q.diagonal().head<3>().setConstant(params_.gyro_noise_rad_per_sqrt_s * params_.gyro_noise_rad_per_sqrt_s * dt_s);
+  // Strapdown: q ← q ⊗ exp((ω − b) Δt), b ← b. In the left (world-frame) chart an attitude
+  // offset passes through unchanged, exp(δθ) ⊗ q ⊗ Δ = exp(δθ) ⊗ (q ⊗ Δ), so the process is
+  // nonlinear only in the bias: δθ' = δθ + g(δb) (to second order in the Baker–Campbell–
+  // Hausdorff sense). The unscented transform therefore runs on the bias marginal — 7 sigma
+  // points instead of 13 — and the attitude part is exact linear algebra: with the
+  // regression δθ = A δb + ε, A = P_θb P_bb⁻¹, ε independent of δb, and h(δb) = A δb + g(δb),
+  //   P'_θθ = P_θθ − A P_bθ + cov(h),  P'_θb = cov(h, δb),  P'_bb = P_bb,
+  // which reproduces the full transform (a test compares them) at about half the cost.
+  const Mat<6, 6>& P = state_.covariance;
+  const Mat<3, 3> P_bb = P.bottomRightCorner<3, 3>();
+  Mat<3, 6> offsets;
+  if (!ukf::sigmaOffsets<3>(P_bb, attitude_weights_.spread, offsets)) {
+    repairCovariance();
+    return;
+  }
+  const Eigen::Quaterniond& q = state_.x.q_world_from_sensor;
+  const Eigen::Vector3d rate_rad_s = gyro_sensor_rad_s - state_.x.gyro_bias_sensor_rad_s;
+  const Eigen::Quaterniond q_next = q * so3::exp(rate_rad_s * dt_s);
+  const Mat<3, 3> A = P.topRightCorner<3, 3>() * P_bb.inverse();
+  const auto& w = attitude_weights_;
+  std::array<Eigen::Vector3d, 6> h;
+  Eigen::Vector3d g_mean = Eigen::Vector3d::Zero();  // the central point has g = 0
+  for (int i = 0; i < 6; ++i) {
+    const Eigen::Vector3d d_bias = offsets.col(i);
+    const Eigen::Vector3d g = so3::localCoordinatesLeft(q_next, q * so3::exp((rate_rad_s - d_bias) * dt_s));
+    g_mean += w.other * g;
+    h[i] = A * d_bias + g;
+  }
+  // Mean of h: A δb averages to zero over the symmetric points, so it is the mean of g.
+  Mat<3, 3> cov_h = w.cov0 * g_mean * g_mean.transpose();
+  Mat<3, 3> cross_hb = Mat<3, 3>::Zero();
+  for (int i = 0; i < 6; ++i) {
+    const Eigen::Vector3d dh = h[i] - g_mean;
+    cov_h.noalias() += w.other * dh * dh.transpose();
+    cross_hb.noalias() += w.other * dh * offsets.col(i).transpose();
+  }
+  Mat<6, 6> P_next;
+  P_next.topLeftCorner<3, 3>() = P.topLeftCorner<3, 3>() - A * P.bottomLeftCorner<3, 3>() + cov_h;
+  P_next.topRightCorner<3, 3>() = cross_hb;
+  P_next.bottomLeftCorner<3, 3>() = cross_hb.transpose();
+  P_next.bottomRightCorner<3, 3>() = P_bb;
+  // Process noise. Isotropic gyro noise in the sensor frame is isotropic in the world frame.
   // The rate-proportional part goes on the tilt axes only: there gravity corrects it
   // quickly; about the vertical it would hand the (less trustworthy) field a faster gain.
-  Q.diagonal().head<2>().array() += scale_noise * scale_noise * dt_s;
-  Q.diagonal().tail<3>().setConstant(params_.bias_walk_rad_s_per_sqrt_s * params_.bias_walk_rad_s_per_sqrt_s * dt_s);
-  if (!ukf::predict<RobustUkfModel>(state_.x, state_.covariance, weights_, process, Q)) repairCovariance();
-  state_.q_inertial_from_sensor =
-      (state_.q_inertial_from_sensor * so3::exp((gyro_sensor_rad_s - state_.x.gyro_bias_sensor_rad_s) * dt_s))
-          .normalized();
+  const double scale_noise = params_.gyro_rate_noise_gain * rate_rad_s.norm();
+  const double gyro_var = params_.gyro_noise_rad_per_sqrt_s * params_.gyro_noise_rad_per_sqrt_s * dt_s;
+  P_next.diagonal().head<3>().array() += gyro_var;
+  P_next.diagonal().head<2>().array() += scale_noise * scale_noise * dt_s;
+  P_next.diagonal().tail<3>().array() += params_.bias_walk_rad_s_per_sqrt_s * params_.bias_walk_rad_s_per_sqrt_s * dt_s;
+  ukf::symmetrize<6>(P_next);
+  state_.x.q_world_from_sensor = so3::retractLeft(q_next, g_mean);
+  state_.covariance = P_next;
+  state_.q_inertial_from_sensor = (state_.q_inertial_from_sensor * so3::exp(rate_rad_s * dt_s)).normalized();
 }
 
 void RobustUkf::correctAccel(const Eigen::Vector3d& accel_sensor_mps2, double dt_s) {

@@ -6,8 +6,8 @@
 // unknowns are found by Levenberg–Marquardt on the residuals |S (raw_i − b)| − g (the
 // "multi-position" calibration; Tedaldi, Pretto & Menegatti, "A robust and easy to implement
 // method for IMU calibration without external equipments", ICRA 2014, minimise the same
-// residuals on squared norms, with the same triangular misalignment). The pose means come from still windows, e.g. checkStillness()'s
-// stats.accel_mean_sensor_mps2 (gyro_bias.hpp).
+// residuals on squared norms, with the same triangular misalignment). The pose means come
+// from still windows, e.g. checkStillness()'s stats.accel_mean_sensor_mps2 (gyro_bias.hpp).
 //
 // A rotation of S is not observable from norms, so S is taken upper triangular with a
 // positive diagonal (any S = Q R, QR decomposition, and |Q R v| = |R v|): the calibrated z

@@ -59,8 +59,8 @@ enum class MagCalibrationStatus {
 
 struct MagCalibrationResult {
   MagCalibrationStatus status = MagCalibrationStatus::kTooFewSamples;
-  // The fitted calibration; meaningful from kPoorCoverage / kPoorFit on (filled for
-  // diagnostics), trustworthy only with kOk.
+  // The fitted calibration, filled whenever a fit exists (kOk, kPoorCoverage, kPoorFit, and
+  // kNotEllipsoid from the axis-ratio check) for diagnostics; trustworthy only with kOk.
   MagCalibration calibration = {};
   double rms_residual_ut = 0.0;      // RMS of |calibrated| − field_norm_ut over used readings
   double coverage_fraction = 0.0;    // sphereCoverageFraction() of the calibrated readings

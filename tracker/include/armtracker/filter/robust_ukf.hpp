@@ -157,8 +157,7 @@ class RobustUkf final : public OrientationFilter {
   void repairCovariance();
 
   RobustUkfParams params_;
-  ukf::SigmaWeights<6> weights_;           // the full state (predict)
-  ukf::SigmaWeights<3> attitude_weights_;  // its attitude marginal (accelerometer)
+  ukf::SigmaWeights<3> attitude_weights_;  // 3-D marginals: gyro bias (predict), attitude (accel)
   RobustUkfState state_;
   RobustUkfDiagnostics diagnostics_;
 };
