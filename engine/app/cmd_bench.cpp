@@ -95,7 +95,7 @@ int benchBroad(const Args& args) {
 int runBench(const std::vector<std::string>& words) {
   const Args args(words, {"--filter", "--params"}, {});
   if (args.helpRequested()) {
-    std::printf("%s%s", commands()[1].usage, kFilterOptionsHelp);
+    printUsage("bench", true);
     return 0;
   }
   if (args.positional().empty()) throw UsageError("which benchmark? expected 'broad DIR'");

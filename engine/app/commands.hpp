@@ -15,6 +15,8 @@ struct Command {
 };
 
 const std::vector<Command>& commands();
+// The --help text of a subcommand, with the filter options that several share appended.
+void printUsage(const char* name, bool with_filter_options);
 
 int runEstimate(const std::vector<std::string>& words);
 int runBench(const std::vector<std::string>& words);

@@ -8,6 +8,7 @@
 #include "armtracker/io/csv_table.hpp"
 #include "cli_args.hpp"
 #include "commands.hpp"
+#include "filter_options.hpp"
 
 namespace armtracker::cli {
 
@@ -32,6 +33,12 @@ const std::vector<Command>& commands() {
        runBench},
   };
   return table;
+}
+
+void printUsage(const char* name, bool with_filter_options) {
+  for (const auto& c : commands()) {
+    if (std::strcmp(c.name, name) == 0) std::printf("%s%s", c.usage, with_filter_options ? kFilterOptionsHelp : "");
+  }
 }
 
 namespace {

@@ -322,14 +322,7 @@ void RobustUkf::correctRest(const Eigen::Vector3d& gyro_sensor_rad_s, const Eige
 
 void RobustUkf::update(const ImuSample& sample) {
   diagnostics_ = RobustUkfDiagnostics{};
-  ++state_.rejections.samples;
-  const SampleValidity valid = checkSample(sample, params_.limits);
-  if (!valid.gyro_ok) ++state_.rejections.bad_gyro;
-  if (!valid.accel_ok) ++state_.rejections.bad_accel;
-  if (!valid.mag_ok) ++state_.rejections.bad_mag;
-  const SampleClock::Step step = state_.clock.advance(sample.t_s);
-  if (!step.stamp_ok) ++state_.rejections.bad_time;
-  if (step.gap_s > 0.0) ++state_.rejections.gaps;
+  const auto [valid, step] = admitSample(sample, params_.limits, state_.clock, state_.rejections);
 
   if (!state_.initialized) {
     if (valid.gyro_ok && valid.accel_ok && valid.mag_ok) initialize(sample);

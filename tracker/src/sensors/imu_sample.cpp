@@ -59,4 +59,18 @@ SampleClock::Step SampleClock::advance(double t_s) {
   return step;
 }
 
+SampleAdmission admitSample(const ImuSample& sample, const SensorLimits& limits, SampleClock& clock,
+                            RejectionCounts& counts) {
+  SampleAdmission admission;
+  ++counts.samples;
+  admission.valid = checkSample(sample, limits);
+  if (!admission.valid.gyro_ok) ++counts.bad_gyro;
+  if (!admission.valid.accel_ok) ++counts.bad_accel;
+  if (!admission.valid.mag_ok) ++counts.bad_mag;
+  admission.step = clock.advance(sample.t_s);
+  if (!admission.step.stamp_ok) ++counts.bad_time;
+  if (admission.step.gap_s > 0.0) ++counts.gaps;
+  return admission;
+}
+
 }  // namespace armtracker

@@ -128,6 +128,18 @@ struct Innovation {
   bool valid = false;                        // false if P or S was not positive definite
 };
 
+// NIS and gain from residual, S and Pxz; valid only if S is positive definite. S⁻¹ in closed
+// form for the small fixed sizes used here (Eigen's cofactor inverse, far cheaper than
+// blocked triangular solves); the Cholesky factor only tests definiteness.
+template <int N, int M>
+void finishInnovation(Innovation<N, M>& out) {
+  if (Eigen::LLT<Mat<M, M>>(out.covariance).info() != Eigen::Success) return;
+  const Mat<M, M> s_inverse = out.covariance.inverse();
+  out.nis = out.residual.dot(s_inverse * out.residual);
+  out.gain.noalias() = out.cross * s_inverse;
+  out.valid = true;
+}
+
 // Unscented measurement prediction for z = h(x) + r, r ~ N(0, R). The residual is z − ẑ.
 template <class Model, int M, class Measure>
 Innovation<Model::kDim, M> innovate(const typename Model::State& x, const Mat<Model::kDim, Model::kDim>& P,
@@ -152,13 +164,7 @@ Innovation<Model::kDim, M> innovate(const typename Model::State& x, const Mat<Mo
     if (i > 0) out.cross.noalias() += weight * offsets.col(i - 1) * dz.transpose();
   }
   out.residual = z - z_mean;
-  // Positive definiteness from the Cholesky factor; S⁻¹ in closed form for the small fixed
-  // sizes used here (Eigen's cofactor inverse, far cheaper than blocked triangular solves).
-  if (Eigen::LLT<Mat<M, M>>(out.covariance).info() != Eigen::Success) return out;
-  const Mat<M, M> s_inverse = out.covariance.inverse();
-  out.nis = out.residual.dot(s_inverse * out.residual);
-  out.gain.noalias() = out.cross * s_inverse;
-  out.valid = true;
+  finishInnovation(out);
   return out;
 }
 
@@ -199,11 +205,7 @@ Innovation<Model::kDim, M> innovateMarginal(const typename Model::State& x, cons
   out.cross.template bottomRows<N - K>().noalias() =
       P.template bottomLeftCorner<N - K, K>() * (P_kk.inverse() * cross_k);
   out.residual = z - z_mean;
-  if (Eigen::LLT<Mat<M, M>>(out.covariance).info() != Eigen::Success) return out;
-  const Mat<M, M> s_inverse = out.covariance.inverse();
-  out.nis = out.residual.dot(s_inverse * out.residual);
-  out.gain.noalias() = out.cross * s_inverse;
-  out.valid = true;
+  finishInnovation(out);
   return out;
 }
 

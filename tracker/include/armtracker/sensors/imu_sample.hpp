@@ -77,4 +77,13 @@ class SampleClock {
   double period_estimate_s_ = params_.nominal_period_s;
 };
 
+// What every filter does first with a sample: check each sensor, turn the stamp into a step,
+// and count what it rejects.
+struct SampleAdmission {
+  SampleValidity valid{};
+  SampleClock::Step step{};
+};
+SampleAdmission admitSample(const ImuSample& sample, const SensorLimits& limits, SampleClock& clock,
+                            RejectionCounts& counts);
+
 }  // namespace armtracker
