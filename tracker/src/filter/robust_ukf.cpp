@@ -71,7 +71,7 @@ double linearCorrection(RobustUkfModel::State& x, Mat<6, 6>& P, const Mat<M, 6>&
   *accepted = false;
   const Mat<6, M> PHt = P * H.transpose();
   const Mat<M, M> S = H * PHt + R;
-  if (Eigen::LLT<Mat<M, M>>(S).info() != Eigen::Success) return 0.0;
+  if (!ukf::isPositiveDefinite<M>(S)) return 0.0;
   const Mat<M, M> S_inverse = S.inverse();
   const double nis = residual.dot(S_inverse * residual);
   if (nis > nis_gate) return nis;
@@ -80,8 +80,7 @@ double linearCorrection(RobustUkfModel::State& x, Mat<6, 6>& P, const Mat<M, 6>&
   const Mat<6, M> KS = K * S;
   P.noalias() -= K * PHt.transpose();
   P.noalias() -= PHt * K.transpose();
-  P.noalias() += KS * K.transpose();
-  ukf::symmetrize<6>(P);
+  P.noalias() += KS * K.transpose();  // symmetric up to rounding; predict re-symmetrizes
   *accepted = true;
   return nis;
 }
@@ -151,14 +150,19 @@ void RobustUkf::predict(const Eigen::Vector3d& gyro_sensor_rad_s, double dt_s) {
   }
   const Eigen::Quaterniond& q = state_.x.q_world_from_sensor;
   const Eigen::Vector3d rate_rad_s = gyro_sensor_rad_s - state_.x.gyro_bias_sensor_rad_s;
-  const Eigen::Quaterniond q_next = q * so3::exp(rate_rad_s * dt_s);
+  const Eigen::Quaterniond increment = so3::exp(rate_rad_s * dt_s);
+  const Eigen::Quaterniond q_next = q * increment;
   const Mat<3, 3> A = P.topRightCorner<3, 3>() * P_bb.inverse();
   const auto& w = attitude_weights_;
+  // g = log(q Δᵢ Δ₀* q*) = R(q) log(Δᵢ Δ₀*): the increments compare in the sensor frame.
+  const Eigen::Matrix3d r_world_from_sensor = q.toRotationMatrix();
+  const Eigen::Quaterniond increment_inverse = increment.conjugate();
   std::array<Eigen::Vector3d, 6> h;
   Eigen::Vector3d g_mean = Eigen::Vector3d::Zero();  // the central point has g = 0
   for (int i = 0; i < 6; ++i) {
     const Eigen::Vector3d d_bias = offsets.col(i);
-    const Eigen::Vector3d g = so3::localCoordinatesLeft(q_next, q * so3::exp((rate_rad_s - d_bias) * dt_s));
+    const Eigen::Vector3d g =
+        r_world_from_sensor * so3::log(so3::exp((rate_rad_s - d_bias) * dt_s) * increment_inverse);
     g_mean += w.other * g;
     h[i] = A * d_bias + g;
   }
@@ -186,7 +190,7 @@ void RobustUkf::predict(const Eigen::Vector3d& gyro_sensor_rad_s, double dt_s) {
   ukf::symmetrize<6>(P_next);
   state_.x.q_world_from_sensor = so3::retractLeft(q_next, g_mean);
   state_.covariance = P_next;
-  state_.q_inertial_from_sensor = (state_.q_inertial_from_sensor * so3::exp(rate_rad_s * dt_s)).normalized();
+  state_.q_inertial_from_sensor = (state_.q_inertial_from_sensor * increment).normalized();
 }
 
 void RobustUkf::correctAccel(const Eigen::Vector3d& accel_sensor_mps2, double dt_s) {

@@ -50,15 +50,49 @@ struct SigmaWeights {
   }
 };
 
+// The lower Cholesky factor L of P = L Lᵀ; false unless P is positive definite (a NaN
+// fails too). Closed form for N = 1 and 3, the sizes of the hot path; Eigen's LLT otherwise.
+template <int N>
+bool choleskyLower(const Mat<N, N>& P, Mat<N, N>& L) {
+  if constexpr (N == 1) {
+    if (!(P(0, 0) > 0.0)) return false;
+    L(0, 0) = std::sqrt(P(0, 0));
+    return true;
+  } else if constexpr (N == 3) {
+    if (!(P(0, 0) > 0.0)) return false;
+    const double l00 = std::sqrt(P(0, 0));
+    const double l10 = P(1, 0) / l00;
+    const double l20 = P(2, 0) / l00;
+    const double d11 = P(1, 1) - l10 * l10;
+    if (!(d11 > 0.0)) return false;
+    const double l11 = std::sqrt(d11);
+    const double l21 = (P(2, 1) - l20 * l10) / l11;
+    const double d22 = P(2, 2) - l20 * l20 - l21 * l21;
+    if (!(d22 > 0.0)) return false;
+    L << l00, 0.0, 0.0, l10, l11, 0.0, l20, l21, std::sqrt(d22);
+    return true;
+  } else {
+    Eigen::LLT<Mat<N, N>> llt(P);
+    if (llt.info() != Eigen::Success) return false;
+    L = llt.matrixL();
+    return true;
+  }
+}
+
+template <int N>
+bool isPositiveDefinite(const Mat<N, N>& P) {
+  Mat<N, N> L;
+  return choleskyLower<N>(P, L);
+}
+
 // The 2N tangent offsets ±spread·L_i with P = L Lᵀ. Returns false if P is not positive
 // definite (the caller records it and repairs P).
 template <int N>
 bool sigmaOffsets(const Mat<N, N>& P, double spread, Mat<N, 2 * N>& offsets) {
-  Eigen::LLT<Mat<N, N>> llt(P);
-  if (llt.info() != Eigen::Success) return false;
-  const Mat<N, N> L = spread * llt.matrixL().toDenseMatrix();
-  offsets.template leftCols<N>() = L;
-  offsets.template rightCols<N>() = -L;
+  Mat<N, N> L;
+  if (!choleskyLower<N>(P, L)) return false;
+  offsets.template leftCols<N>() = spread * L;
+  offsets.template rightCols<N>() = -spread * L;
   return true;
 }
 
@@ -133,7 +167,7 @@ struct Innovation {
 // blocked triangular solves); the Cholesky factor only tests definiteness.
 template <int N, int M>
 void finishInnovation(Innovation<N, M>& out) {
-  if (Eigen::LLT<Mat<M, M>>(out.covariance).info() != Eigen::Success) return;
+  if (!isPositiveDefinite<M>(out.covariance)) return;
   const Mat<M, M> s_inverse = out.covariance.inverse();
   out.nis = out.residual.dot(s_inverse * out.residual);
   out.gain.noalias() = out.cross * s_inverse;
@@ -213,11 +247,9 @@ Innovation<Model::kDim, M> innovateMarginal(const typename Model::State& x, cons
 template <class Model, int M>
 void applyCorrection(typename Model::State& x, Mat<Model::kDim, Model::kDim>& P,
                      const Innovation<Model::kDim, M>& innovation) {
-  constexpr int N = Model::kDim;
   x = Model::normalize(Model::retract(x, innovation.gain * innovation.residual));
-  // K S Kᵀ = Pxz Kᵀ.
+  // K S Kᵀ = Pxz Kᵀ: symmetric up to rounding, which the next predict's symmetrize removes.
   P.noalias() -= innovation.cross * innovation.gain.transpose();
-  symmetrize<N>(P);
 }
 
 }  // namespace armtracker::ukf
