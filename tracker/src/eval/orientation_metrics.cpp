@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "armtracker/conventions.hpp"
@@ -10,8 +11,13 @@ namespace armtracker::eval {
 
 OrientationErrorDeg errorAnglesDeg(const Eigen::Quaterniond& q_est, const Eigen::Quaterniond& q_ref) {
   const Eigen::Quaterniond e = (q_est * q_ref.inverse()).normalized();
-  const double w = std::abs(e.w());
   OrientationErrorDeg out;
+  if (!e.coeffs().allFinite()) {
+    // std::min(1.0, NaN) is 1.0: without this a NaN estimate would score a perfect 0°.
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return {nan, nan, nan};
+  }
+  const double w = std::abs(e.w());
   out.total = 2.0 * std::acos(std::min(1.0, w)) * kDegPerRad;
   // 2·atan(|e_z / e_w|) written with atan2 so e_w = 0 (a 180° error) is defined.
   out.heading = 2.0 * std::atan2(std::abs(e.z()), w) * kDegPerRad;
