@@ -1,0 +1,311 @@
+#include "armtracker/sim/sensor_model.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+#include "armtracker/conventions.hpp"
+#include "armtracker/math/so3.hpp"
+
+namespace armtracker::sim {
+
+namespace {
+
+std::string formatNumber(double value) {
+  char text[32];
+  const std::to_chars_result written = std::to_chars(text, text + sizeof text, value);
+  return std::string(text, written.ptr);
+}
+
+void checkRange(const std::string& field, double value, double lo, double hi, const char* unit) {
+  if (std::isfinite(value) && value >= lo && value <= hi) return;
+  throw std::invalid_argument("SensorModelParams." + field + " = " + formatNumber(value) + " " + unit +
+                              ", expected a finite value in [" + formatNumber(lo) + ", " + formatNumber(hi) +
+                              "] " + unit);
+}
+
+void checkPositive(const std::string& field, double value, double hi, const char* unit) {
+  if (std::isfinite(value) && value > 0.0 && value <= hi) return;
+  throw std::invalid_argument("SensorModelParams." + field + " = " + formatNumber(value) + " " + unit +
+                              ", expected a finite value in (0, " + formatNumber(hi) + "] " + unit);
+}
+
+// One sensor's fixed errors: reading = matrix · truth + bias.
+struct AxisErrors {
+  Eigen::Matrix3d matrix = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d bias = Eigen::Vector3d::Zero();
+};
+
+class Draws {
+ public:
+  explicit Draws(unsigned seed) : rng_(seed) {}
+  double uniform() { return uniform_(rng_); }  // [−1, 1)
+  double normal() { return normal_(rng_); }    // N(0, 1)
+  Eigen::Vector3d uniform3() {
+    const double x = uniform();
+    const double y = uniform();
+    return {x, y, uniform()};
+  }
+  Eigen::Vector3d normal3() {
+    const double x = normal();
+    const double y = normal();
+    return {x, y, normal()};
+  }
+
+ private:
+  std::mt19937 rng_;
+  std::uniform_real_distribution<double> uniform_{-1.0, 1.0};
+  std::normal_distribution<double> normal_{0.0, 1.0};
+};
+
+AxisErrors drawAxisErrors(Draws& draws, double turn_on_bias, double scale_error, double misalignment_rad) {
+  AxisErrors errors;
+  errors.bias = turn_on_bias * draws.uniform3();
+  const Eigen::Vector3d scale = scale_error * draws.uniform3();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      errors.matrix(i, j) = i == j ? 1.0 + scale(i) : misalignment_rad * draws.uniform();
+    }
+  }
+  return errors;
+}
+
+Eigen::Vector3d randomUnit(Draws& draws) {
+  Eigen::Vector3d v = draws.normal3();
+  // A zero draw has probability 0; fall back to +x so the result stays finite regardless.
+  return v.norm() > 0.0 ? Eigen::Vector3d(v.normalized()) : Eigen::Vector3d::UnitX();
+}
+
+double quantise(double value, double lsb, bool enabled) {
+  return enabled && lsb > 0.0 ? std::round(value / lsb) * lsb : value;
+}
+
+Eigen::Vector3d finishReading(const Eigen::Vector3d& value, double lsb, bool enabled, double range) {
+  Eigen::Vector3d out;
+  for (int i = 0; i < 3; ++i) out(i) = std::clamp(quantise(value(i), lsb, enabled), -range, range);
+  return out;
+}
+
+Eigen::Vector3d rotate(const Eigen::Quaterniond& q, const Eigen::Vector3d& v) { return q * v; }
+
+}  // namespace
+
+void SensorModelParams::validate() const {
+  checkPositive("rate_hz", rate_hz, 1e4, "Hz");
+  checkRange("mounting_error_deg", mounting_error_deg, 0.0, 45.0, "deg");
+  checkRange("imu_lever_fraction", imu_lever_fraction, 0.0, 1.0, "");
+  checkRange("gyro_noise_density_deg_s_rthz", gyro_noise_density_deg_s_rthz, 0.0, 1.0, "deg/s/sqrt(Hz)");
+  checkRange("gyro_bias_random_walk_deg_s_rts", gyro_bias_random_walk_deg_s_rts, 0.0, 1.0, "deg/s/sqrt(s)");
+  checkRange("gyro_turn_on_bias_deg_s", gyro_turn_on_bias_deg_s, 0.0, 50.0, "deg/s");
+  checkRange("gyro_scale_error", gyro_scale_error, 0.0, 0.2, "");
+  checkRange("gyro_misalignment_deg", gyro_misalignment_deg, 0.0, 10.0, "deg");
+  checkRange("gyro_lsb_deg_s", gyro_lsb_deg_s, 0.0, 1.0, "deg/s");
+  checkPositive("gyro_range_deg_s", gyro_range_deg_s, 1e4, "deg/s");
+  checkRange("accel_noise_density_mps2_rthz", accel_noise_density_mps2_rthz, 0.0, 1.0, "m/s^2/sqrt(Hz)");
+  checkRange("accel_bias_random_walk_mps2_rts", accel_bias_random_walk_mps2_rts, 0.0, 1.0, "m/s^2/sqrt(s)");
+  checkRange("accel_turn_on_bias_mps2", accel_turn_on_bias_mps2, 0.0, 5.0, "m/s^2");
+  checkRange("accel_scale_error", accel_scale_error, 0.0, 0.2, "");
+  checkRange("accel_misalignment_deg", accel_misalignment_deg, 0.0, 10.0, "deg");
+  checkRange("accel_lsb_mps2", accel_lsb_mps2, 0.0, 1.0, "m/s^2");
+  checkPositive("accel_range_mps2", accel_range_mps2, 2000.0, "m/s^2");
+  checkPositive("mag_field_ut", mag_field_ut, 100.0, "uT");
+  checkRange("mag_dip_deg", mag_dip_deg, -90.0, 90.0, "deg");
+  checkRange("mag_north_heading_deg", mag_north_heading_deg, -360.0, 360.0, "deg");
+  checkRange("mag_hard_iron_ut", mag_hard_iron_ut, 0.0, 100.0, "uT");
+  checkRange("mag_soft_iron", mag_soft_iron, 0.0, 0.3, "");
+  checkRange("mag_noise_ut", mag_noise_ut, 0.0, 50.0, "uT");
+  checkRange("mag_lsb_ut", mag_lsb_ut, 0.0, 10.0, "uT");
+  checkPositive("mag_range_ut", mag_range_ut, 2000.0, "uT");
+  for (std::size_t i = 0; i < mag_disturbances.size(); ++i) {
+    const MagDisturbance& d = mag_disturbances[i];
+    const std::string name = "mag_disturbances[" + std::to_string(i) + "]";
+    checkRange(name + ".start_s", d.start_s, -1e9, 1e9, "s");
+    checkRange(name + ".duration_s", d.duration_s, 0.0, 1e9, "s");
+    for (int k = 0; k < 3; ++k) checkRange(name + ".field_G_ut", d.field_G_ut(k), -1e4, 1e4, "uT");
+  }
+  checkPositive("pot_max_counts", pot_max_counts, 65535.0, "counts");
+  checkRange("pot_offset_counts", pot_offset_counts, 0.0, pot_max_counts, "counts");
+  checkRange("pot_gain_counts_per_rad", pot_gain_counts_per_rad, -2000.0, 2000.0, "counts/rad");
+  if (pot_gain_counts_per_rad == 0.0) {
+    throw std::invalid_argument("SensorModelParams.pot_gain_counts_per_rad = 0 counts/rad, expected a non-zero "
+                                "value in [-2000, 2000] counts/rad");
+  }
+  checkRange("pot_nonlinearity_counts", pot_nonlinearity_counts, -200.0, 200.0, "counts");
+  checkRange("pot_noise_counts", pot_noise_counts, 0.0, 100.0, "counts");
+  checkRange("pot_axis_tilt_deg", pot_axis_tilt_deg, 0.0, 30.0, "deg");
+  checkRange("pot_tilt_azimuth_deg", pot_tilt_azimuth_deg, -360.0, 360.0, "deg");
+}
+
+SensorModelParams SensorModelParams::ideal() {
+  SensorModelParams params;
+  params.mounting_error_deg = 0.0;
+  params.gyro_noise_density_deg_s_rthz = 0.0;
+  params.gyro_bias_random_walk_deg_s_rts = 0.0;
+  params.gyro_turn_on_bias_deg_s = 0.0;
+  params.gyro_scale_error = 0.0;
+  params.gyro_misalignment_deg = 0.0;
+  params.gyro_quantise = false;
+  params.accel_noise_density_mps2_rthz = 0.0;
+  params.accel_bias_random_walk_mps2_rts = 0.0;
+  params.accel_turn_on_bias_mps2 = 0.0;
+  params.accel_scale_error = 0.0;
+  params.accel_misalignment_deg = 0.0;
+  params.accel_quantise = false;
+  params.mag_hard_iron_ut = 0.0;
+  params.mag_soft_iron = 0.0;
+  params.mag_noise_ut = 0.0;
+  params.mag_quantise = false;
+  params.pot_nonlinearity_counts = 0.0;
+  params.pot_noise_counts = 0.0;
+  params.pot_axis_tilt_deg = 0.0;
+  return params;
+}
+
+Eigen::Vector3d specificForce_G_mps2(const ArmTrajectory& trajectory, const Eigen::Vector3d& lever_upperarm_m,
+                                     double t_s) {
+  // h = 1e-3 s: truncation h²/12·|p⁗| ≈ 1e-5 m/s² at 8 rad/s, rounding eps·|p|/h² ≈ 1e-10.
+  constexpr double kStepS = 1e-3;
+  const Eigen::Vector3d p_before = rotate(trajectory.q_G_from_upperarm(t_s - kStepS), lever_upperarm_m);
+  const Eigen::Vector3d p_now = rotate(trajectory.q_G_from_upperarm(t_s), lever_upperarm_m);
+  const Eigen::Vector3d p_after = rotate(trajectory.q_G_from_upperarm(t_s + kStepS), lever_upperarm_m);
+  const Eigen::Vector3d accel_G_mps2 = (p_after - 2.0 * p_now + p_before) / (kStepS * kStepS);
+  // Specific force = acceleration − gravity, gravity = −g z_G.
+  return accel_G_mps2 + Eigen::Vector3d(0.0, 0.0, kStandardGravityMps2);
+}
+
+double potentiometerCountsNoiseFree(const SensorModelParams& params, double elbow_rad) {
+  // The pot's shaft: z_upperarm tilted by pot_axis_tilt_deg about an axis in the x–y plane.
+  const double azimuth_rad = params.pot_tilt_azimuth_deg * kRadPerDeg;
+  const Eigen::Vector3d tilt_axis(std::cos(azimuth_rad), std::sin(azimuth_rad), 0.0);
+  const Eigen::Vector3d shaft =
+      Eigen::AngleAxisd(params.pot_axis_tilt_deg * kRadPerDeg, tilt_axis) * Eigen::Vector3d::UnitZ();
+  // Forearm direction in the upper-arm frame (right arm, arm_kinematics.hpp), and the reference
+  // (straight arm), both projected onto the plane normal to the shaft.
+  const Eigen::Vector3d forearm(std::cos(elbow_rad), std::sin(elbow_rad), 0.0);
+  const Eigen::Vector3d reference = Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d forearm_p = forearm - forearm.dot(shaft) * shaft;
+  const Eigen::Vector3d reference_p = reference - reference.dot(shaft) * shaft;
+  const double pot_angle_rad = std::atan2(shaft.dot(reference_p.cross(forearm_p)), reference_p.dot(forearm_p));
+
+  // Cubic bow through the ends of the elbow range, peak |·| = 1: max of u(1−u)(1−2u) on
+  // [0, 1] is √3/18 at u = (3 − √3)/6.
+  const double u = pot_angle_rad / kElbowMaxRad;
+  const double bow = u * (1.0 - u) * (1.0 - 2.0 * u) * 18.0 / std::sqrt(3.0);
+  return params.pot_offset_counts + params.pot_gain_counts_per_rad * pot_angle_rad +
+         params.pot_nonlinearity_counts * bow;
+}
+
+std::vector<SimSample> simulate(const ArmTrajectory& trajectory, const SensorModelParams& params,
+                                const ArmGeometry& geometry, double duration_s, unsigned seed) {
+  params.validate();
+  geometry.validate();
+  if (!std::isfinite(duration_s) || duration_s < 0.0) {
+    throw std::invalid_argument("simulate: duration_s = " + formatNumber(duration_s) +
+                                " s, expected a finite value ≥ 0 s");
+  }
+
+  // The sensor instance, drawn in a fixed order so that one seed gives one instance.
+  Draws draws(seed);
+  const Eigen::Vector3d mounting_axis = randomUnit(draws);
+  const Eigen::Quaterniond q_upperarm_from_imu =
+      so3::exp(params.mounting_error_deg * kRadPerDeg * mounting_axis);
+  const AxisErrors gyro = drawAxisErrors(draws, params.gyro_turn_on_bias_deg_s * kRadPerDeg, params.gyro_scale_error,
+                                         params.gyro_misalignment_deg * kRadPerDeg);
+  const AxisErrors accel = drawAxisErrors(draws, params.accel_turn_on_bias_mps2, params.accel_scale_error,
+                                          params.accel_misalignment_deg * kRadPerDeg);
+  const Eigen::Vector3d hard_iron_ut = params.mag_hard_iron_ut * randomUnit(draws);
+  Eigen::Matrix3d soft_iron = Eigen::Matrix3d::Identity();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = i; j < 3; ++j) {
+      const double e = params.mag_soft_iron * draws.uniform();
+      soft_iron(i, j) += e;
+      if (i != j) soft_iron(j, i) += e;
+    }
+  }
+
+  // Coefficients: discrete white-noise std = density·√rate; random-walk step std = rw·√dt.
+  const double dt_s = 1.0 / params.rate_hz;
+  const double gyro_noise_rad_s = params.gyro_noise_density_deg_s_rthz * kRadPerDeg * std::sqrt(params.rate_hz);
+  const double gyro_walk_rad_s = params.gyro_bias_random_walk_deg_s_rts * kRadPerDeg * std::sqrt(dt_s);
+  const double accel_noise_mps2 = params.accel_noise_density_mps2_rthz * std::sqrt(params.rate_hz);
+  const double accel_walk_mps2 = params.accel_bias_random_walk_mps2_rts * std::sqrt(dt_s);
+  const double gyro_lsb_rad_s = params.gyro_lsb_deg_s * kRadPerDeg;
+  const double gyro_range_rad_s = params.gyro_range_deg_s * kRadPerDeg;
+
+  const double dip_rad = params.mag_dip_deg * kRadPerDeg;
+  const double heading_rad = params.mag_north_heading_deg * kRadPerDeg;
+  const Eigen::Vector3d field_G_ut =
+      params.mag_field_ut * Eigen::Vector3d(-std::sin(heading_rad) * std::cos(dip_rad),
+                                            std::cos(heading_rad) * std::cos(dip_rad), -std::sin(dip_rad));
+
+  const double axis_sign = geometry.side == ArmSide::kRight ? 1.0 : -1.0;
+  const Eigen::Vector3d lever_upperarm_m(axis_sign * params.imu_lever_fraction * geometry.upper_arm_length_m, 0.0,
+                                         0.0);
+
+  const auto count = static_cast<std::size_t>(std::floor(duration_s * params.rate_hz + 1e-9)) + 1;
+  std::vector<SimSample> samples;
+  samples.reserve(count);
+  Eigen::Vector3d gyro_bias_rad_s = gyro.bias;
+  Eigen::Vector3d accel_bias_mps2 = accel.bias;
+  for (std::size_t k = 0; k < count; ++k) {
+    const double t_s = static_cast<double>(k) * dt_s;
+    SimSample sample;
+    sample.t_s = t_s;
+    sample.imu.t_s = t_s;
+
+    const Eigen::Quaterniond q_G_from_upperarm = trajectory.q_G_from_upperarm(t_s).normalized();
+    const Eigen::Quaterniond q_G_from_imu = (q_G_from_upperarm * q_upperarm_from_imu).normalized();
+    const Eigen::Quaterniond q_imu_from_G = q_G_from_imu.conjugate();
+    const double elbow_rad = trajectory.elbow_rad(t_s);
+
+    // Noise draws in a fixed order, whether or not their std is 0.
+    const Eigen::Vector3d gyro_white = draws.normal3();
+    const Eigen::Vector3d gyro_step = draws.normal3();
+    const Eigen::Vector3d accel_white = draws.normal3();
+    const Eigen::Vector3d accel_step = draws.normal3();
+    const Eigen::Vector3d mag_white = draws.normal3();
+    const double pot_white = draws.normal();
+
+    const Eigen::Vector3d rate_imu_rad_s =
+        q_upperarm_from_imu.conjugate() * trajectory.angularVelocity_upperarm_rad_s(t_s);
+    const Eigen::Vector3d gyro_reading = gyro.matrix * rate_imu_rad_s + gyro_bias_rad_s + gyro_noise_rad_s * gyro_white;
+    sample.imu.gyro_sensor_rad_s = finishReading(gyro_reading, gyro_lsb_rad_s, params.gyro_quantise, gyro_range_rad_s);
+
+    const Eigen::Vector3d force_imu_mps2 = q_imu_from_G * specificForce_G_mps2(trajectory, lever_upperarm_m, t_s);
+    const Eigen::Vector3d accel_reading =
+        accel.matrix * force_imu_mps2 + accel_bias_mps2 + accel_noise_mps2 * accel_white;
+    sample.imu.accel_sensor_mps2 =
+        finishReading(accel_reading, params.accel_lsb_mps2, params.accel_quantise, params.accel_range_mps2);
+
+    Eigen::Vector3d total_field_G_ut = field_G_ut;
+    for (const MagDisturbance& disturbance : params.mag_disturbances) {
+      if (t_s >= disturbance.start_s && t_s < disturbance.start_s + disturbance.duration_s) {
+        total_field_G_ut += disturbance.field_G_ut;
+      }
+    }
+    const Eigen::Vector3d mag_reading =
+        soft_iron * (q_imu_from_G * total_field_G_ut) + hard_iron_ut + params.mag_noise_ut * mag_white;
+    sample.imu.mag_sensor_ut = finishReading(mag_reading, params.mag_lsb_ut, params.mag_quantise, params.mag_range_ut);
+
+    const double pot_counts = potentiometerCountsNoiseFree(params, elbow_rad) + params.pot_noise_counts * pot_white;
+    sample.pot_raw = static_cast<int>(std::clamp(std::round(pot_counts), 0.0, std::floor(params.pot_max_counts)));
+
+    const ArmPose pose = armPose(q_G_from_upperarm, elbow_rad, geometry);
+    sample.truth.q_G_from_upperarm = q_G_from_upperarm;
+    sample.truth.q_G_from_imu = q_G_from_imu;
+    sample.truth.elbow_rad = elbow_rad;
+    sample.truth.elbow_G_m = pose.elbow_world_m;
+    sample.truth.wrist_G_m = pose.wrist_world_m;
+    sample.truth.gyro_bias_sensor_rad_s = gyro_bias_rad_s;
+    samples.push_back(sample);
+
+    gyro_bias_rad_s += gyro_walk_rad_s * gyro_step;
+    accel_bias_mps2 += accel_walk_mps2 * accel_step;
+  }
+  return samples;
+}
+
+}  // namespace armtracker::sim
