@@ -20,5 +20,6 @@ void printUsage(const char* name, bool with_filter_options);
 
 int runEstimate(const std::vector<std::string>& words);
 int runBench(const std::vector<std::string>& words);
+int runSimulate(const std::vector<std::string>& words);
 
 }  // namespace armtracker::cli

@@ -155,3 +155,28 @@ TEST_CASE("cli: rejected readings are reported, and the output stays finite") {
   content << file.rdbuf();
   CHECK(content.str().find("nan") == std::string::npos);
 }
+
+TEST_CASE("cli: simulate writes a recording with one row per sample and its truth") {
+  TempDir dir;
+  const fs::path out = dir / "rec.csv";
+  const Result r = run("simulate --motion reach_forward --speed rapid --seconds 5 --seed 7 --out " + out.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  std::ifstream file(out);
+  std::string header;
+  std::getline(file, header);
+  CHECK(header.find("pot_raw") != std::string::npos);
+  CHECK(header.find("true_q_w") != std::string::npos);
+  CHECK(header.find("true_wrist_z") != std::string::npos);
+  int rows = 0;
+  for (std::string line; std::getline(file, line);) rows += line.empty() ? 0 : 1;
+  CHECK(rows == 501);  // t = 0, 0.01, …, 5.00 at 100 Hz
+  // The same seed gives the same file.
+  const fs::path again = dir / "again.csv";
+  REQUIRE(run("simulate --motion reach_forward --speed rapid --seconds 5 --seed 7 --out " + again.string()).status == 0);
+  std::ifstream a(out), b(again);
+  CHECK(std::string(std::istreambuf_iterator<char>(a), {}) == std::string(std::istreambuf_iterator<char>(b), {}));
+  const Result bad = run("simulate --motion moonwalk --out " + out.string());
+  CHECK(bad.status == 2);
+  CHECK(bad.output.find("hand_to_mouth") != std::string::npos);  // lists the valid names
+}

@@ -1,0 +1,49 @@
+#pragma once
+// The project's recording format: one CSV row per sample of the arm tracker, the same columns
+// for simulated and (later) live recordings.
+//
+//   t                          s, sample time
+//   gyr_x, gyr_y, gyr_z        rad/s, sensor frame
+//   acc_x, acc_y, acc_z        m/s², sensor frame (specific force: +g up at rest)
+//   mag_x, mag_y, mag_z        µT, sensor frame
+//   pot_raw                    elbow potentiometer, ADC counts (optional)
+//   elbow_deg                  measured elbow flexion, deg (optional; used instead of pot_raw)
+//   true_q_w, true_q_x, true_q_y, true_q_z   truth q_G_from_upperarm (optional, all or none)
+//   true_elbow_deg             true elbow flexion, deg (optional)
+//   true_elbow_x, _y, _z       true elbow position in G, m, shoulder at the origin (optional)
+//   true_wrist_x, _y, _z       true wrist position in G, m (optional)
+//
+// G is the paper's frame (Fig. 1): the upper-arm frame during the initial T-pose.
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <vector>
+
+#include "armtracker/io/imu_csv.hpp"
+
+namespace armtracker::io {
+
+struct ArmTruth {
+  Eigen::Quaterniond q_G_from_upperarm = Eigen::Quaterniond::Identity();
+  double elbow_rad = 0.0;
+  Eigen::Vector3d elbow_G_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d wrist_G_m = Eigen::Vector3d::Zero();
+};
+
+struct ArmRecording {
+  std::vector<ImuSample> samples;
+  std::vector<int> pot_raw;          // one per sample, or empty
+  std::vector<double> elbow_rad;     // measured flexion, one per sample, or empty
+  std::vector<ArmTruth> truth;       // one per sample, or empty (all truth columns or none)
+};
+
+// Throws std::invalid_argument if the per-sample vectors that are not empty differ in length
+// from samples, and std::runtime_error naming the file if it cannot be written.
+void writeArmRecording(const std::filesystem::path& file, const ArmRecording& recording);
+
+// Reads a recording; the IMU columns are required (readImuCsv's rules), the rest optional.
+// Throws CsvError naming file, line and column for a malformed or incomplete file: a
+// pot_raw that is not a whole number in [0, 65535], a partial set of truth columns, or a truth
+// quaternion that is not unit.
+ArmRecording readArmRecording(const std::filesystem::path& file);
+
+}  // namespace armtracker::io

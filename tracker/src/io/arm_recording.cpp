@@ -1,0 +1,118 @@
+#include "armtracker/io/arm_recording.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "armtracker/conventions.hpp"
+#include "armtracker/io/csv_table.hpp"
+
+namespace armtracker::io {
+
+namespace {
+
+constexpr std::string_view kTruthPositionColumns[] = {"true_elbow_deg", "true_elbow_x", "true_elbow_y", "true_elbow_z",
+                                                      "true_wrist_x",   "true_wrist_y", "true_wrist_z"};
+
+void appendNumber(std::string& out, double value) {
+  if (std::isnan(value)) {
+    out += "nan";
+    return;
+  }
+  char field[32];
+  const auto written = std::to_chars(field, field + sizeof field, value);
+  out.append(field, written.ptr);
+}
+
+}  // namespace
+
+void writeArmRecording(const std::filesystem::path& file, const ArmRecording& r) {
+  const std::size_t n = r.samples.size();
+  const auto check = [&](std::size_t size, const char* what) {
+    if (size != 0 && size != n) throw std::invalid_argument(std::string("writeArmRecording: ") + what + " length differs");
+  };
+  check(r.pot_raw.size(), "pot_raw");
+  check(r.elbow_rad.size(), "elbow_rad");
+  check(r.truth.size(), "truth");
+  std::string text = "t,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z";
+  if (!r.pot_raw.empty()) text += ",pot_raw";
+  if (!r.elbow_rad.empty()) text += ",elbow_deg";
+  if (!r.truth.empty()) {
+    text += ",true_q_w,true_q_x,true_q_y,true_q_z";
+    for (const auto name : kTruthPositionColumns) (text += ',') += name;
+  }
+  text += '\n';
+  text.reserve(n * 220);
+  for (std::size_t i = 0; i < n; ++i) {
+    const ImuSample& s = r.samples[i];
+    appendNumber(text, s.t_s);
+    for (const Eigen::Vector3d* v : {&s.gyro_sensor_rad_s, &s.accel_sensor_mps2, &s.mag_sensor_ut}) {
+      for (int k = 0; k < 3; ++k) appendNumber(text += ',', (*v)(k));
+    }
+    if (!r.pot_raw.empty()) (text += ',') += std::to_string(r.pot_raw[i]);
+    if (!r.elbow_rad.empty()) appendNumber(text += ',', r.elbow_rad[i] * kDegPerRad);
+    if (!r.truth.empty()) {
+      const ArmTruth& t = r.truth[i];
+      const Eigen::Quaterniond& q = t.q_G_from_upperarm;
+      for (const double c : {q.w(), q.x(), q.y(), q.z()}) appendNumber(text += ',', c);
+      appendNumber(text += ',', t.elbow_rad * kDegPerRad);
+      for (int k = 0; k < 3; ++k) appendNumber(text += ',', t.elbow_G_m(k));
+      for (int k = 0; k < 3; ++k) appendNumber(text += ',', t.wrist_G_m(k));
+    }
+    text += '\n';
+  }
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  if (!out) throw std::runtime_error(file.string() + ": cannot open for writing");
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  out.close();
+  if (!out) throw std::runtime_error(file.string() + ": write failed (disk full?)");
+}
+
+ArmRecording readArmRecording(const std::filesystem::path& file) {
+  ArmRecording out;
+  ImuRecording imu = readImuCsv(file);  // IMU columns and the truth quaternion, validated
+  out.samples = std::move(imu.samples);
+  std::vector<std::string_view> optional = {"pot_raw", "elbow_deg"};
+  optional.insert(optional.end(), std::begin(kTruthPositionColumns), std::end(kTruthPositionColumns));
+  const CsvColumns extra = readCsvColumns(file, std::span<const std::string_view>{}, optional);
+
+  if (const auto index = extra.indexOf("pot_raw")) {
+    const auto& counts = extra.values[*index];
+    out.pot_raw.reserve(counts.size());
+    for (std::size_t row = 0; row < counts.size(); ++row) {
+      const double c = counts[row];
+      if (!(c >= 0.0 && c <= 65535.0) || c != std::floor(c)) {
+        throw extra.cellError(*index, row, "pot_raw is not ADC counts", "a whole number in [0, 65535]");
+      }
+      out.pot_raw.push_back(static_cast<int>(c));
+    }
+  }
+  if (const auto* degrees = extra.find("elbow_deg")) {
+    for (const double d : *degrees) out.elbow_rad.push_back(d * kRadPerDeg);
+  }
+  // Truth: the quaternion (from readImuCsv) and the positions come as one set.
+  std::size_t position_columns = 0;
+  for (const auto name : kTruthPositionColumns) position_columns += extra.find(name) ? 1 : 0;
+  const bool has_q = !imu.truth_q_world_from_sensor.empty();
+  if (position_columns != 0 || has_q) {
+    if (position_columns != std::size(kTruthPositionColumns) || !has_q) {
+      throw CsvError(file.string(), extra.header_line, 0, "", "an incomplete set of truth columns",
+                     "all of true_q_w..z, true_elbow_deg, true_elbow_x..z, true_wrist_x..z, or none");
+    }
+    const auto col = [&](std::string_view name) -> const std::vector<double>& { return *extra.find(name); };
+    out.truth.resize(out.samples.size());
+    for (std::size_t i = 0; i < out.samples.size(); ++i) {
+      ArmTruth& t = out.truth[i];
+      t.q_G_from_upperarm = imu.truth_q_world_from_sensor[i];
+      t.elbow_rad = col("true_elbow_deg")[i] * kRadPerDeg;
+      t.elbow_G_m = {col("true_elbow_x")[i], col("true_elbow_y")[i], col("true_elbow_z")[i]};
+      t.wrist_G_m = {col("true_wrist_x")[i], col("true_wrist_y")[i], col("true_wrist_z")[i]};
+    }
+  }
+  return out;
+}
+
+}  // namespace armtracker::io
