@@ -93,14 +93,18 @@ int benchBroad(const Args& args) {
 }  // namespace
 
 int runBench(const std::vector<std::string>& words) {
-  const Args args(words, {"--filter", "--params"}, {});
+  const Args args(words, {"--filter", "--params", "--upper-arm", "--forearm", "--side", "--init"}, {});
   if (args.helpRequested()) {
     printUsage("bench", true);
     return 0;
   }
-  if (args.positional().empty()) throw UsageError("which benchmark? expected 'broad DIR'");
+  if (args.positional().empty()) throw UsageError("which benchmark? expected 'broad DIR' or 'arm'");
   if (args.positional()[0] == "broad") return benchBroad(args);
-  throw UsageError("unknown benchmark '" + args.positional()[0] + "', expected 'broad'");
+  if (args.positional()[0] == "arm") {
+    if (args.positional().size() != 1) throw UsageError("bench arm takes no directory");
+    return runBenchArm(args);
+  }
+  throw UsageError("unknown benchmark '" + args.positional()[0] + "', expected 'broad' or 'arm'");
 }
 
 }  // namespace armtracker::cli

@@ -21,5 +21,10 @@ void printUsage(const char* name, bool with_filter_options);
 int runEstimate(const std::vector<std::string>& words);
 int runBench(const std::vector<std::string>& words);
 int runSimulate(const std::vector<std::string>& words);
+int runTrack(const std::vector<std::string>& words);
+int runEvaluate(const std::vector<std::string>& words);
+
+class Args;
+int runBenchArm(const Args& args);
 
 }  // namespace armtracker::cli

@@ -25,10 +25,14 @@ const std::vector<Command>& commands() {
        runEstimate},
       {"bench", "accuracy and speed benchmarks (bench broad DIR)",
        "usage: armtracker bench broad DIR [--filter NAME]... [--params FILE]\n"
+       "       armtracker bench arm [--filter NAME]... [--params FILE] [--upper-arm M] [--forearm M]\n"
        "\n"
        "Runs each filter (default: robust, paper, madgwick) over every trial CSV in DIR (the\n"
        "BROAD benchmark, Laidig et al. 2021) and prints per-trial and mean total / heading /\n"
        "inclination RMSE in degrees over the movement phases, and the time per sample.\n"
+       "bench arm tracks the fixed simulated suite (every motion x speed x 2 seeds, 20 s each) with\n"
+       "each filter (default: robust, paper) and prints elbow / wrist RMSE (cm), upper-arm and\n"
+       "elbow-angle RMSE (deg) per motion, per speed and overall, beside the paper's 4 / 10 cm.\n"
        "\n",
        runBench},
       {"simulate", "write a simulated arm-motion recording with its truth",
@@ -42,6 +46,24 @@ const std::vector<Command>& commands() {
        "upper arm 0.30 m, forearm 0.25 m.\n"
        "\n",
        runSimulate},
+      {"track", "track the whole arm (filter + elbow angle + eqs. 5-8) over a recording",
+       "usage: armtracker track --in REC.csv --out ARM.csv [--upper-arm M] [--forearm M]\n"
+       "                        [--side right|left] [--init tpose|accmag] [--filter NAME] [--params FILE]\n"
+       "\n"
+       "Writes t,q_w,q_x,q_y,q_z,elbow_deg,elbow_x,elbow_y,elbow_z,wrist_x,wrist_y,wrist_z: metres,\n"
+       "shoulder at the origin, in the paper's frame G (--init tpose, default: the arm's frame in\n"
+       "the initial still T-pose; its first 2.5 s calibrate the IMU's tilt on the arm) or ENU\n"
+       "(--init accmag). The elbow angle is elbow_deg when the recording has it, else pot_raw with\n"
+       "the potentiometer calibration. Defaults: right arm, 0.30 m, 0.25 m, filter robust.\n"
+       "\n",
+       runTrack},
+      {"evaluate", "track a recording that has truth and print the arm's errors",
+       "usage: armtracker evaluate REC.csv [track's options]\n"
+       "\n"
+       "Prints elbow and wrist position RMSE (cm), upper-arm orientation RMSE (deg) and elbow\n"
+       "angle RMSE (deg) against the recording's truth, beside the paper's 4 cm / 10 cm.\n"
+       "\n",
+       runEvaluate},
   };
   return table;
 }

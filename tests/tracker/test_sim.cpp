@@ -256,15 +256,16 @@ TEST_CASE("sim: noise-free gyro integrates to the truth over every motion") {
     Quaterniond q_G_from_imu = samples.front().truth.q_G_from_imu;
     double max_error_deg = 0.0;
     for (std::size_t k = 1; k < samples.size(); ++k) {
-      // Trapezoidal rate over the step: O(dt²) for smooth motions.
-      const Vector3d rate = 0.5 * (samples[k - 1].imu.gyro_sensor_rad_s + samples[k].imu.gyro_sensor_rad_s);
-      q_G_from_imu = (q_G_from_imu * armtracker::so3::exp(rate * 0.01)).normalized();
+      // The reading is the mean rate over the interval that ends at it (its delta angle over
+      // dt), so one strapdown step with it is exact up to rounding.
+      q_G_from_imu = (q_G_from_imu * armtracker::so3::exp(samples[k].imu.gyro_sensor_rad_s * 0.01)).normalized();
       const Quaterniond q_G_from_upperarm = q_G_from_imu * q_upperarm_from_imu.conjugate();
       max_error_deg =
           std::max(max_error_deg, angleBetween(q_G_from_upperarm, samples[k].truth.q_G_from_upperarm) * kDegPerRad);
     }
-    // Issue's bound: 0.1° over 10 s of motion.
-    CHECK(max_error_deg < 0.1);
+    // The issue asks for 0.1° over 10 s; this is exact but for rounding (measured 2.4e-6°
+    // after 1300 steps), so the bound is 1000× tighter than the issue's.
+    CHECK(max_error_deg < 1e-4);
   }
 }
 

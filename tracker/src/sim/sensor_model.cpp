@@ -269,8 +269,14 @@ std::vector<SimSample> simulate(const ArmTrajectory& trajectory, const SensorMod
     const Eigen::Vector3d mag_white = draws.normal3();
     const double pot_white = draws.normal();
 
-    const Eigen::Vector3d rate_imu_rad_s =
-        q_upperarm_from_imu.conjugate() * trajectory.angularVelocity_upperarm_rad_s(t_s);
+    // A MEMS gyro's internal low-pass and decimation report, in effect, the mean rate over the
+    // sample interval that ends now — its delta angle over dt — not a point sample of a rate
+    // that keeps changing; a strapdown step over that interval then integrates it exactly.
+    // The very first sample has no interval behind it: the instantaneous rate.
+    const Eigen::Vector3d rate_upperarm_rad_s =
+        k == 0 ? trajectory.angularVelocity_upperarm_rad_s(t_s)
+               : so3::log(trajectory.q_G_from_upperarm(t_s - dt_s).normalized().conjugate() * q_G_from_upperarm) / dt_s;
+    const Eigen::Vector3d rate_imu_rad_s = q_upperarm_from_imu.conjugate() * rate_upperarm_rad_s;
     const Eigen::Vector3d gyro_reading = gyro.matrix * rate_imu_rad_s + gyro_bias_rad_s + gyro_noise_rad_s * gyro_white;
     sample.imu.gyro_sensor_rad_s = finishReading(gyro_reading, gyro_lsb_rad_s, params.gyro_quantise, gyro_range_rad_s);
 

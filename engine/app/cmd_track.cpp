@@ -1,0 +1,162 @@
+// armtracker track / evaluate / bench arm: whole-arm tracking from recordings, and its
+// accuracy against a recording's truth.
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "armtracker/io/arm_recording.hpp"
+#include "armtracker/io/arm_track_csv.hpp"
+#include "armtracker/sim/arm_motion.hpp"
+#include "armtracker/sim/sensor_model.hpp"
+#include "armtracker/tracking/arm_tracking.hpp"
+#include "cli_args.hpp"
+#include "commands.hpp"
+#include "filter_options.hpp"
+
+namespace armtracker::cli {
+
+namespace {
+
+const std::vector<std::string> kTrackingOptions = {"--upper-arm", "--forearm", "--side", "--init", "--filter", "--params"};
+
+ArmTrackingParams trackingParamsFromArgs(const Args& args) {
+  ArmTrackingParams p;
+  p.geometry.upper_arm_length_m = args.number("--upper-arm", p.geometry.upper_arm_length_m);
+  p.geometry.forearm_length_m = args.number("--forearm", p.geometry.forearm_length_m);
+  const std::string side = args.value("--side").value_or("right");
+  if (side != "right" && side != "left") throw UsageError("--side: '" + side + "', expected right or left");
+  p.geometry.side = side == "right" ? ArmSide::kRight : ArmSide::kLeft;
+  const std::string init = args.value("--init").value_or("tpose");
+  if (init != "tpose" && init != "accmag") throw UsageError("--init: '" + init + "', expected tpose or accmag");
+  p.init = init == "tpose" ? InitMode::kTPose : InitMode::kAccMag;
+  p.filter_name = filterNameFromArgs(args);
+  p.filters = filterConfigFromArgs(args);
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  return p;
+}
+
+io::ArmRecording simulatedRecording(const sim::MotionSpec& spec, const ArmGeometry& geometry) {
+  const sim::ArmTrajectory trajectory(spec);
+  io::ArmRecording out;
+  for (const auto& s : sim::simulate(trajectory, sim::SensorModelParams{}, geometry, spec.duration_s, spec.seed)) {
+    out.samples.push_back(s.imu);
+    out.pot_raw.push_back(s.pot_raw);
+    out.truth.push_back({s.truth.q_G_from_upperarm, s.truth.elbow_rad, s.truth.elbow_G_m, s.truth.wrist_G_m});
+  }
+  return out;
+}
+
+void printErrors(const char* label, const ArmErrors& e) {
+  std::printf("%-34s %8.2f %8.2f %10.2f %10.2f\n", label, e.elbow_rmse_m * 100.0, e.wrist_rmse_m * 100.0,
+              e.orientation_rmse_deg, e.elbow_angle_rmse_deg);
+}
+
+const char* const kErrorHeader = "%-34s %8s %8s %10s %10s\n";
+
+}  // namespace
+
+int runTrack(const std::vector<std::string>& words) {
+  std::vector<std::string> options = kTrackingOptions;
+  options.insert(options.end(), {"--in", "--out"});
+  const Args args(words, options, {});
+  if (args.helpRequested()) {
+    printUsage("track", true);
+    return 0;
+  }
+  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
+  const ArmTrackingParams params = trackingParamsFromArgs(args);
+  const std::string in = args.required("--in");
+  const std::string out = args.required("--out");
+  const io::ArmRecording recording = io::readArmRecording(in);
+  if (recording.elbow_rad.empty() && recording.pot_raw.empty()) {
+    throw UsageError(in + ": no elbow_deg or pot_raw column, so no elbow angle to track");
+  }
+  io::writeArmTrackCsv(out, trackRecording(recording, params));
+  std::fprintf(stderr, "%s: %zu samples tracked -> %s\n", in.c_str(), recording.samples.size(), out.c_str());
+  return 0;
+}
+
+int runEvaluate(const std::vector<std::string>& words) {
+  const Args args(words, kTrackingOptions, {});
+  if (args.helpRequested()) {
+    printUsage("evaluate", true);
+    return 0;
+  }
+  if (args.positional().size() != 1) throw UsageError("evaluate needs one recording");
+  const ArmTrackingParams params = trackingParamsFromArgs(args);
+  const std::string in = args.positional()[0];
+  const io::ArmRecording recording = io::readArmRecording(in);
+  if (recording.truth.empty()) throw UsageError(in + ": no truth columns (true_q_w.., true_elbow_x.., ...)");
+  const ArmErrors e = armErrors(trackRecording(recording, params), recording);
+  std::printf(kErrorHeader, "RMSE", "elbow cm", "wrist cm", "upper deg", "angle deg");
+  printErrors(in.c_str(), e);
+  std::printf("%-34s %8.2f %8.2f\n", "paper (Xsens MVN, Section IV)", 4.0, 10.0);
+  return 0;
+}
+
+int runBenchArm(const Args& args) {
+  // The fixed suite: every motion × speed × 2 seeds, 20 s each (72 trials, like the paper's
+  // 60 samples of everyday and extreme motions).
+  constexpr unsigned kSeeds[] = {1, 2};
+  constexpr double kTrialSeconds = 20.0;
+  ArmTrackingParams params = trackingParamsFromArgs(args);
+  std::vector<std::string> names = args.values("--filter");
+  if (names.empty()) names = {"robust", "paper"};
+  std::printf("arm suite: %zu motions x 3 speeds x %zu seeds, %.0f s each, right arm l_u = %.2f m, l_f = %.2f m\n",
+              sim::kAllMotions.size(), std::size(kSeeds), kTrialSeconds, params.geometry.upper_arm_length_m,
+              params.geometry.forearm_length_m);
+  for (const auto& name : names) {
+    params.filter_name = name;
+    std::map<std::string, std::pair<ArmErrors, int>> by_motion, by_speed;
+    std::pair<ArmErrors, int> all{};
+    const auto add = [](std::pair<ArmErrors, int>& sum, const ArmErrors& e) {
+      sum.first.elbow_rmse_m += e.elbow_rmse_m;
+      sum.first.wrist_rmse_m += e.wrist_rmse_m;
+      sum.first.orientation_rmse_deg += e.orientation_rmse_deg;
+      sum.first.elbow_angle_rmse_deg += e.elbow_angle_rmse_deg;
+      ++sum.second;
+    };
+    for (const auto motion : sim::kAllMotions) {
+      for (const auto speed : sim::kAllSpeeds) {
+        for (const unsigned seed : kSeeds) {
+          sim::MotionSpec spec;
+          spec.motion = motion;
+          spec.speed = speed;
+          spec.duration_s = kTrialSeconds;
+          spec.seed = seed;
+          const io::ArmRecording recording = simulatedRecording(spec, params.geometry);
+          const ArmErrors e = armErrors(trackRecording(recording, params), recording);
+          add(by_motion[std::string(sim::motionName(motion))], e);
+          add(by_speed[std::string(sim::speedName(speed))], e);
+          add(all, e);
+        }
+      }
+    }
+    const auto mean = [](const std::pair<ArmErrors, int>& sum) {
+      ArmErrors m = sum.first;
+      const double n = sum.second;
+      m.elbow_rmse_m /= n;
+      m.wrist_rmse_m /= n;
+      m.orientation_rmse_deg /= n;
+      m.elbow_angle_rmse_deg /= n;
+      return m;
+    };
+    std::printf("\nfilter '%s': mean of per-trial RMSE\n", name.c_str());
+    std::printf(kErrorHeader, "", "elbow cm", "wrist cm", "upper deg", "angle deg");
+    for (const auto& [label, sum] : by_motion) printErrors(label.c_str(), mean(sum));
+    for (const auto speed : sim::kAllSpeeds) {
+      const std::string label = "speed " + std::string(sim::speedName(speed));
+      printErrors(label.c_str(), mean(by_speed[std::string(sim::speedName(speed))]));
+    }
+    printErrors("all trials", mean(all));
+  }
+  std::printf("\n%-34s %8.2f %8.2f   (Section IV, against Xsens MVN)\n", "paper's reported RMSE", 4.0, 10.0);
+  return 0;
+}
+
+}  // namespace armtracker::cli

@@ -1,0 +1,54 @@
+#pragma once
+// Whole-arm tracking from a recording: orientation filter + elbow angle + kinematics
+// (eqs. (5)–(8)) per sample, and the errors against a recording's truth.
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "armtracker/calibration/potentiometer.hpp"
+#include "armtracker/filter/filter_factory.hpp"
+#include "armtracker/io/arm_recording.hpp"
+#include "armtracker/kinematics/arm_kinematics.hpp"
+
+namespace armtracker {
+
+struct ArmTrackingParams {
+  ArmGeometry geometry{};
+  // kTPose: the paper's frame G (the arm's frame in the initial T-pose); kAccMag: ENU.
+  InitMode init = InitMode::kTPose;
+  std::string filter_name = "robust";
+  FilterConfig filters{};
+  // Potentiometer counts → elbow flexion, used when the recording has no elbow_deg. The
+  // default is the two-point calibration of the simulated potentiometer's nominal part
+  // (300 counts extended, 391 counts/rad).
+  calibration::PotentiometerCalibration pot{300.0, 1.0 / 391.0};
+  // With kTPose: the first seconds are the still T-pose. Its mean gravity direction gives the
+  // IMU's tilt on the arm (a strap never sits exactly along the bone), which is removed so
+  // that G is level with z up, as the paper's Fig. 1 draws it; 0 leaves the IMU frame as G.
+  double tpose_alignment_s = 2.5;
+  void validate() const;
+};
+
+struct ArmTrack {
+  std::vector<double> t_s;
+  std::vector<Eigen::Quaterniond> q_G_from_upperarm;
+  std::vector<double> elbow_rad;
+  std::vector<Eigen::Vector3d> elbow_G_m;
+  std::vector<Eigen::Vector3d> wrist_G_m;
+};
+
+// Throws std::invalid_argument if the recording has neither elbow_deg nor pot_raw.
+ArmTrack trackRecording(const io::ArmRecording& recording, const ArmTrackingParams& params);
+
+struct ArmErrors {
+  double elbow_rmse_m = 0.0;
+  double wrist_rmse_m = 0.0;
+  double orientation_rmse_deg = 0.0;  // geodesic angle of the upper-arm orientation
+  double elbow_angle_rmse_deg = 0.0;
+  std::size_t samples = 0;
+};
+
+// Over every sample with truth. Throws std::invalid_argument if the recording has no truth.
+ArmErrors armErrors(const ArmTrack& track, const io::ArmRecording& recording);
+
+}  // namespace armtracker
