@@ -180,3 +180,61 @@ TEST_CASE("cli: simulate writes a recording with one row per sample and its trut
   CHECK(bad.status == 2);
   CHECK(bad.output.find("hand_to_mouth") != std::string::npos);  // lists the valid names
 }
+
+TEST_CASE("cli: simulate, then track and evaluate the recording") {
+  TempDir dir;
+  const fs::path rec = dir / "rec.csv";
+  REQUIRE(run("simulate --motion hand_to_mouth --speed medium --seconds 8 --seed 2 --out " + rec.string()).status == 0);
+  const fs::path arm = dir / "arm.csv";
+  const Result tracked = run("track --in " + rec.string() + " --out " + arm.string());
+  INFO(tracked.output);
+  REQUIRE(tracked.status == 0);
+  std::ifstream file(arm);
+  std::string header, first;
+  std::getline(file, header);
+  CHECK(header == "t,q_w,q_x,q_y,q_z,elbow_deg,elbow_x,elbow_y,elbow_z,wrist_x,wrist_y,wrist_z");
+  std::getline(file, first);
+  // The first sample is the T-pose: the elbow on +x at l_u = 0.30 m (within mounting and θ0).
+  double values[12] = {};
+  std::stringstream row(first);
+  for (double& v : values) {
+    std::string cell;
+    std::getline(row, cell, ',');
+    v = std::stod(cell);
+  }
+  CHECK(values[6] == doctest::Approx(0.30).epsilon(0.01));
+  CHECK(std::abs(values[7]) < 0.01);
+  CHECK(std::abs(values[8]) < 0.01);
+  int rows = 1;
+  for (std::string line; std::getline(file, line);) rows += line.empty() ? 0 : 1;
+  CHECK(rows == 801);
+
+  const Result evaluated = run("evaluate " + rec.string());
+  INFO(evaluated.output);
+  CHECK(evaluated.status == 0);
+  CHECK(evaluated.output.find("elbow cm") != std::string::npos);
+  CHECK(evaluated.output.find("Xsens") != std::string::npos);
+}
+
+TEST_CASE("cli: track and evaluate refuse recordings they cannot use") {
+  TempDir dir;
+  const fs::path imu_only = dir.write("imu.csv", std::string(kHeader) + staticRows(50));
+  const Result no_angle = run("track --in " + imu_only.string() + " --out " + (dir / "a.csv").string());
+  CHECK(no_angle.status == 2);
+  CHECK(no_angle.output.find("no elbow_deg or pot_raw") != std::string::npos);
+  const Result no_truth = run("evaluate " + imu_only.string());
+  CHECK(no_truth.status == 2);
+  CHECK(no_truth.output.find("no truth columns") != std::string::npos);
+  const Result bad_side = run("track --in " + imu_only.string() + " --out x.csv --side middle");
+  CHECK(bad_side.status == 2);
+}
+
+TEST_CASE("cli: bench arm prints the suite's errors beside the paper's") {
+  const Result r = run("bench arm --filter robust");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(r.output.find("12 motions x 3 speeds x 2 seeds") != std::string::npos);
+  CHECK(r.output.find("speed rapid") != std::string::npos);
+  CHECK(r.output.find("all trials") != std::string::npos);
+  CHECK(r.output.find("paper's reported RMSE") != std::string::npos);
+}
