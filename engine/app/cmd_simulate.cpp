@@ -8,6 +8,7 @@
 #include "armtracker/kinematics/arm_kinematics.hpp"
 #include "armtracker/sim/arm_motion.hpp"
 #include "armtracker/sim/sensor_model.hpp"
+#include "armtracker/sim/sensor_params_io.hpp"
 #include "cli_args.hpp"
 #include "commands.hpp"
 
@@ -41,7 +42,7 @@ io::ArmRecording toRecording(const std::vector<sim::SimSample>& samples) {
 }  // namespace
 
 int runSimulate(const std::vector<std::string>& words) {
-  const Args args(words, {"--motion", "--speed", "--seconds", "--seed", "--out", "--upper-arm", "--forearm"}, {});
+  const Args args(words, {"--motion", "--speed", "--seconds", "--seed", "--out", "--upper-arm", "--forearm", "--sensor-params"}, {});
   if (args.helpRequested()) {
     printUsage("simulate", false);
     std::printf("motions: %s\nspeeds: %s\n", sim::motionNames().c_str(), sim::speedNames().c_str());
@@ -65,12 +66,20 @@ int runSimulate(const std::vector<std::string>& words) {
     geometry.validate();
     return 0;
   });
+  sim::SensorModelParams sensors;
+  if (const auto file = args.value("--sensor-params")) {
+    try {
+      sim::loadSensorParams(*file, sensors);
+    } catch (const std::runtime_error& e) {
+      throw UsageError(e.what());
+    }
+  }
   const sim::ArmTrajectory trajectory = asUsage([&] { return sim::ArmTrajectory(spec); });
-  const auto samples = asUsage([&] { return sim::simulate(trajectory, sim::SensorModelParams{}, geometry, spec.duration_s, spec.seed); });
+  const auto samples = asUsage([&] { return sim::simulate(trajectory, sensors, geometry, spec.duration_s, spec.seed); });
   io::writeArmRecording(out, toRecording(samples));
   std::fprintf(stderr, "%s: %zu samples of %s (%s, seed %u) at %.0f Hz\n", out.c_str(), samples.size(),
                std::string(sim::motionName(spec.motion)).c_str(), std::string(sim::speedName(spec.speed)).c_str(),
-               spec.seed, sim::SensorModelParams{}.rate_hz);
+               spec.seed, sensors.rate_hz);
   return 0;
 }
 

@@ -37,13 +37,14 @@ const std::vector<Command>& commands() {
        runBench},
       {"simulate", "write a simulated arm-motion recording with its truth",
        "usage: armtracker simulate --motion NAME [--speed slow|medium|rapid] [--seconds S] [--seed N]\n"
-       "                           --out REC.csv [--upper-arm M] [--forearm M]\n"
+       "                           --out REC.csv [--upper-arm M] [--forearm M] [--sensor-params FILE]\n"
        "\n"
        "Simulates a right arm (a UM7-class IMU on the upper arm at 100 Hz and the elbow\n"
        "potentiometer's ADC counts) through a motion that starts with a still T-pose, and writes\n"
        "it in the recording format (README) with the truth: upper-arm orientation in the T-pose\n"
        "frame G, elbow angle, elbow and wrist positions. Defaults: medium, 30 s, seed 1,\n"
-       "upper arm 0.30 m, forearm 0.25 m.\n"
+       "upper arm 0.30 m, forearm 0.25 m. --sensor-params overrides the sensor model ('name = value'\n"
+       "lines naming SensorModelParams fields; mag_disturbance = START DURATION X Y Z adds an episode).\n"
        "\n",
        runSimulate},
       {"track", "track the whole arm (filter + elbow angle + eqs. 5-8) over a recording",

@@ -1,11 +1,9 @@
-#include <charconv>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "armtracker/filter/filter_factory.hpp"
+#include "armtracker/io/key_value.hpp"
 
 namespace armtracker {
 
@@ -55,45 +53,19 @@ FieldMap fieldsOf(FilterConfig& c) {
   return f;
 }
 
-std::string_view trim(std::string_view s) {
-  const auto first = s.find_first_not_of(" \t\r");
-  if (first == std::string_view::npos) return {};
-  const auto last = s.find_last_not_of(" \t\r");
-  return s.substr(first, last - first + 1);
-}
-
 }  // namespace
 
 void parseFilterParams(std::string_view text, std::string_view display_name, FilterConfig& config) {
   FilterConfig edited = config;
   const FieldMap fields = fieldsOf(edited);
-  std::size_t line_number = 0;
-  while (!text.empty()) {
-    const auto end = text.find('\n');
-    std::string_view line = text.substr(0, end);
-    text = end == std::string_view::npos ? std::string_view{} : text.substr(end + 1);
-    ++line_number;
-    if (const auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
-    line = trim(line);
-    if (line.empty()) continue;
-    const auto fail = [&](const std::string& what) {
-      std::ostringstream message;
-      message << display_name << ":" << line_number << ": " << what;
-      throw std::runtime_error(message.str());
-    };
-    const auto eq = line.find('=');
-    if (eq == std::string_view::npos) fail("expected 'name = value', got '" + std::string(line) + "'");
-    const std::string_view key = trim(line.substr(0, eq));
-    const std::string_view value_text = trim(line.substr(eq + 1));
-    const auto field = fields.find(key);
-    if (field == fields.end()) fail("unknown parameter '" + std::string(key) + "'");
-    double value = 0.0;
-    const auto [ptr, ec] = std::from_chars(value_text.data(), value_text.data() + value_text.size(), value);
-    if (ec != std::errc{} || ptr != value_text.data() + value_text.size()) {
-      fail("parameter '" + std::string(key) + "': '" + std::string(value_text) + "' is not a number");
+  io::forEachKeyValue(text, display_name, [&](const io::KeyValueLine& line) -> std::string {
+    const auto field = fields.find(line.key);
+    if (field == fields.end()) return "unknown parameter '" + std::string(line.key) + "'";
+    if (!io::parseNumber(line.value, *field->second)) {
+      return "parameter '" + std::string(line.key) + "': '" + std::string(line.value) + "' is not a number";
     }
-    *field->second = value;
-  }
+    return {};
+  });
   // Validate as a whole so a bad value is reported with its field name and range.
   try {
     edited.paper.validate();
@@ -106,11 +78,7 @@ void parseFilterParams(std::string_view text, std::string_view display_name, Fil
 }
 
 void loadFilterParams(const std::filesystem::path& file, FilterConfig& config) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error(file.string() + ": cannot open the params file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  parseFilterParams(text.str(), file.string(), config);
+  parseFilterParams(io::readTextFile(file), file.string(), config);
 }
 
 }  // namespace armtracker

@@ -1,0 +1,17 @@
+#pragma once
+// Sensor-model parameters from a file, for `armtracker simulate --sensor-params FILE`:
+//   gyro_scale_error = 0.01        # any numeric field of SensorModelParams, by its name
+//   gyro_quantise = 0              # the *_quantise flags take 0 or 1
+//   mag_disturbance = 10 5 30 0 -20  # start s, duration s, added field in G (x y z µT); repeatable
+// Unknown names, malformed numbers and out-of-range values stop with "FILE:LINE: …".
+#include <filesystem>
+#include <string_view>
+
+#include "armtracker/sim/sensor_model.hpp"
+
+namespace armtracker::sim {
+
+void parseSensorParams(std::string_view text, std::string_view display_name, SensorModelParams& params);
+void loadSensorParams(const std::filesystem::path& file, SensorModelParams& params);
+
+}  // namespace armtracker::sim
