@@ -4,6 +4,7 @@
 
 #include "armtracker/filter/filter_factory.hpp"
 #include "armtracker/io/key_value.hpp"
+#include "armtracker/io/text_file.hpp"
 
 namespace armtracker {
 

@@ -2,12 +2,12 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 
 #include "armtracker/conventions.hpp"
+#include "armtracker/io/text_file.hpp"
 #include "armtracker/io/csv_table.hpp"
 
 namespace armtracker::io {
@@ -64,11 +64,7 @@ void writeArmRecording(const std::filesystem::path& file, const ArmRecording& r)
     }
     text += '\n';
   }
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error(file.string() + ": cannot open for writing");
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  out.close();
-  if (!out) throw std::runtime_error(file.string() + ": write failed (disk full?)");
+  writeTextFile(file, text);
 }
 
 ArmRecording readArmRecording(const std::filesystem::path& file) {

@@ -2,11 +2,11 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <stdexcept>
 #include <string>
 
 #include "armtracker/conventions.hpp"
+#include "armtracker/io/text_file.hpp"
 
 namespace armtracker::io {
 
@@ -35,11 +35,7 @@ void writeArmTrackCsv(const std::filesystem::path& file, const ArmTrack& track) 
     for (int k = 0; k < 3; ++k) appendNumber(text += ',', track.wrist_G_m[i](k));
     text += '\n';
   }
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error(file.string() + ": cannot open for writing");
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  out.close();
-  if (!out) throw std::runtime_error(file.string() + ": write failed (disk full?)");
+  writeTextFile(file, text);
 }
 
 }  // namespace armtracker::io

@@ -1,11 +1,8 @@
 #include "armtracker/io/imu_csv.hpp"
 
 #include <array>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -13,6 +10,7 @@
 #include <string_view>
 
 #include "armtracker/io/csv_table.hpp"
+#include "armtracker/io/text_file.hpp"
 
 namespace armtracker::io {
 
@@ -170,18 +168,7 @@ void writeQuaternionCsv(const std::filesystem::path& file, std::span<const doubl
     text += '\n';
   }
 
-  errno = 0;
-  std::ofstream stream(file, std::ios::binary | std::ios::trunc);
-  const auto fail = [&](const char* what) {
-    std::string message = "cannot " + std::string(what) + " '" + file.string() + "'";
-    if (errno != 0) message += std::string(": ") + std::strerror(errno);
-    return std::runtime_error(message);
-  };
-  if (!stream) throw fail("open for writing");
-  stream.write(text.data(), static_cast<std::streamsize>(text.size()));
-  // Errors such as a full disk show only when the buffer is flushed, at close.
-  stream.close();
-  if (!stream) throw fail("write");
+  writeTextFile(file, text);
 }
 
 }  // namespace armtracker::io

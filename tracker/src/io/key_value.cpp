@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -38,14 +37,6 @@ void forEachKeyValue(std::string_view text, std::string_view display_name,
     const std::string problem = assign({trim(line.substr(0, eq)), trim(line.substr(eq + 1)), line_number});
     if (!problem.empty()) fail(problem);
   }
-}
-
-std::string readTextFile(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error(file.string() + ": cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 bool parseNumber(std::string_view text, double& value) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "armtracker/io/key_value.hpp"
+#include "armtracker/io/text_file.hpp"
 
 namespace armtracker::sim {
 

@@ -1,7 +1,6 @@
 #pragma once
 // `name = value` parameter files: one assignment per line, '#' comments and blank lines
 // allowed. The reader hands each assignment to a callback; errors are "FILE:LINE: what".
-#include <filesystem>
 #include <functional>
 #include <string>
 #include <string_view>
@@ -19,9 +18,6 @@ struct KeyValueLine {
 // the std::runtime_error thrown.
 void forEachKeyValue(std::string_view text, std::string_view display_name,
                      const std::function<std::string(const KeyValueLine&)>& assign);
-
-// The file's text; throws std::runtime_error naming the file if it cannot be read.
-std::string readTextFile(const std::filesystem::path& file);
 
 // A finite number that is the whole value, or empty.
 bool parseNumber(std::string_view text, double& value);

@@ -1,0 +1,16 @@
+#pragma once
+// Whole-file text I/O with the errors every writer and reader of the project reports.
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace armtracker::io {
+
+// Throws std::runtime_error naming the file if it cannot be read.
+std::string readTextFile(const std::filesystem::path& file);
+
+// Replaces the file's contents; throws std::runtime_error "cannot open for writing 'FILE':
+// reason" or "cannot write 'FILE': reason" (checked after close, where a full disk shows).
+void writeTextFile(const std::filesystem::path& file, std::string_view text);
+
+}  // namespace armtracker::io

@@ -1,0 +1,34 @@
+#include "armtracker/io/text_file.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace armtracker::io {
+
+std::string readTextFile(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error(file.string() + ": cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void writeTextFile(const std::filesystem::path& file, std::string_view text) {
+  errno = 0;
+  std::ofstream stream(file, std::ios::binary | std::ios::trunc);
+  const auto fail = [&](const char* what) {
+    std::string message = "cannot " + std::string(what) + " '" + file.string() + "'";
+    if (errno != 0) message += std::string(": ") + std::strerror(errno);
+    return std::runtime_error(message);
+  };
+  if (!stream) throw fail("open for writing");
+  stream.write(text.data(), static_cast<std::streamsize>(text.size()));
+  // Errors such as a full disk show only when the buffer is flushed, at close.
+  stream.close();
+  if (!stream) throw fail("write");
+}
+
+}  // namespace armtracker::io
