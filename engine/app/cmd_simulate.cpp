@@ -26,18 +26,6 @@ auto asUsage(F&& f) {
   }
 }
 
-io::ArmRecording toRecording(const std::vector<sim::SimSample>& samples) {
-  io::ArmRecording out;
-  out.samples.reserve(samples.size());
-  out.pot_raw.reserve(samples.size());
-  out.truth.reserve(samples.size());
-  for (const auto& s : samples) {
-    out.samples.push_back(s.imu);
-    out.pot_raw.push_back(s.pot_raw);
-    out.truth.push_back({s.truth.q_G_from_upperarm, s.truth.elbow_rad, s.truth.elbow_G_m, s.truth.wrist_G_m});
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -76,7 +64,7 @@ int runSimulate(const std::vector<std::string>& words) {
   }
   const sim::ArmTrajectory trajectory = asUsage([&] { return sim::ArmTrajectory(spec); });
   const auto samples = asUsage([&] { return sim::simulate(trajectory, sensors, geometry, spec.duration_s, spec.seed); });
-  io::writeArmRecording(out, toRecording(samples));
+  io::writeArmRecording(out, sim::toRecording(samples));
   std::fprintf(stderr, "%s: %zu samples of %s (%s, seed %u) at %.0f Hz\n", out.c_str(), samples.size(),
                std::string(sim::motionName(spec.motion)).c_str(), std::string(sim::speedName(spec.speed)).c_str(),
                spec.seed, sensors.rate_hz);

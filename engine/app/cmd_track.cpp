@@ -40,16 +40,6 @@ ArmTrackingParams trackingParamsFromArgs(const Args& args) {
   return p;
 }
 
-io::ArmRecording simulatedRecording(const sim::MotionSpec& spec, const ArmGeometry& geometry) {
-  const sim::ArmTrajectory trajectory(spec);
-  io::ArmRecording out;
-  for (const auto& s : sim::simulate(trajectory, sim::SensorModelParams{}, geometry, spec.duration_s, spec.seed)) {
-    out.samples.push_back(s.imu);
-    out.pot_raw.push_back(s.pot_raw);
-    out.truth.push_back({s.truth.q_G_from_upperarm, s.truth.elbow_rad, s.truth.elbow_G_m, s.truth.wrist_G_m});
-  }
-  return out;
-}
 
 void printErrors(const char* label, const ArmErrors& e) {
   std::printf("%-34s %8.2f %8.2f %10.2f %10.2f\n", label, e.elbow_rmse_m * 100.0, e.wrist_rmse_m * 100.0,
@@ -129,7 +119,8 @@ int runBenchArm(const Args& args) {
           spec.speed = speed;
           spec.duration_s = kTrialSeconds;
           spec.seed = seed;
-          const io::ArmRecording recording = simulatedRecording(spec, params.geometry);
+          const io::ArmRecording recording = sim::toRecording(sim::simulate(
+              sim::ArmTrajectory(spec), sim::SensorModelParams{}, params.geometry, spec.duration_s, spec.seed));
           const ArmErrors e = armErrors(trackRecording(recording, params), recording);
           add(by_motion[std::string(sim::motionName(motion))], e);
           add(by_speed[std::string(sim::speedName(speed))], e);

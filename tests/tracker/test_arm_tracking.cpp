@@ -13,13 +13,7 @@ using namespace armtracker;
 namespace {
 
 io::ArmRecording record(const sim::MotionSpec& spec, const sim::SensorModelParams& sensors, const ArmGeometry& geometry) {
-  io::ArmRecording out;
-  for (const auto& s : sim::simulate(sim::ArmTrajectory(spec), sensors, geometry, spec.duration_s, spec.seed)) {
-    out.samples.push_back(s.imu);
-    out.pot_raw.push_back(s.pot_raw);
-    out.truth.push_back({s.truth.q_G_from_upperarm, s.truth.elbow_rad, s.truth.elbow_G_m, s.truth.wrist_G_m});
-  }
-  return out;
+  return sim::toRecording(sim::simulate(sim::ArmTrajectory(spec), sensors, geometry, spec.duration_s, spec.seed));
 }
 
 }  // namespace

@@ -1,14 +1,13 @@
 #include "armtracker/io/arm_recording.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 
 #include "armtracker/conventions.hpp"
-#include "armtracker/io/text_file.hpp"
 #include "armtracker/io/csv_table.hpp"
+#include "armtracker/io/text_file.hpp"
 
 namespace armtracker::io {
 
@@ -16,16 +15,6 @@ namespace {
 
 constexpr std::string_view kTruthPositionColumns[] = {"true_elbow_deg", "true_elbow_x", "true_elbow_y", "true_elbow_z",
                                                       "true_wrist_x",   "true_wrist_y", "true_wrist_z"};
-
-void appendNumber(std::string& out, double value) {
-  if (std::isnan(value)) {
-    out += "nan";
-    return;
-  }
-  char field[32];
-  const auto written = std::to_chars(field, field + sizeof field, value);
-  out.append(field, written.ptr);
-}
 
 }  // namespace
 
@@ -48,19 +37,19 @@ void writeArmRecording(const std::filesystem::path& file, const ArmRecording& r)
   text.reserve(n * 220);
   for (std::size_t i = 0; i < n; ++i) {
     const ImuSample& s = r.samples[i];
-    appendNumber(text, s.t_s);
+    appendCsvNumber(text, s.t_s);
     for (const Eigen::Vector3d* v : {&s.gyro_sensor_rad_s, &s.accel_sensor_mps2, &s.mag_sensor_ut}) {
-      for (int k = 0; k < 3; ++k) appendNumber(text += ',', (*v)(k));
+      for (int k = 0; k < 3; ++k) appendCsvNumber(text += ',', (*v)(k));
     }
     if (!r.pot_raw.empty()) (text += ',') += std::to_string(r.pot_raw[i]);
-    if (!r.elbow_rad.empty()) appendNumber(text += ',', r.elbow_rad[i] * kDegPerRad);
+    if (!r.elbow_rad.empty()) appendCsvNumber(text += ',', r.elbow_rad[i] * kDegPerRad);
     if (!r.truth.empty()) {
       const ArmTruth& t = r.truth[i];
       const Eigen::Quaterniond& q = t.q_G_from_upperarm;
-      for (const double c : {q.w(), q.x(), q.y(), q.z()}) appendNumber(text += ',', c);
-      appendNumber(text += ',', t.elbow_rad * kDegPerRad);
-      for (int k = 0; k < 3; ++k) appendNumber(text += ',', t.elbow_G_m(k));
-      for (int k = 0; k < 3; ++k) appendNumber(text += ',', t.wrist_G_m(k));
+      for (const double c : {q.w(), q.x(), q.y(), q.z()}) appendCsvNumber(text += ',', c);
+      appendCsvNumber(text += ',', t.elbow_rad * kDegPerRad);
+      for (int k = 0; k < 3; ++k) appendCsvNumber(text += ',', t.elbow_G_m(k));
+      for (int k = 0; k < 3; ++k) appendCsvNumber(text += ',', t.wrist_G_m(k));
     }
     text += '\n';
   }

@@ -147,24 +147,11 @@ void writeQuaternionCsv(const std::filesystem::path& file, std::span<const doubl
   // Formatted into memory first: one write, and no locale can change the decimal point.
   std::string text = "t,q_w,q_x,q_y,q_z\n";
   text.reserve(text.size() + t_s.size() * 72);
-  char field[64];
-  const auto append = [&](std::to_chars_result written) {
-    text.append(field, written.ptr);
-  };
-  constexpr int kDigits = 9;  // %.9g
+  constexpr int kDigits = 9;  // %.9g, ~1e-9 rad
   for (std::size_t i = 0; i < t_s.size(); ++i) {
     const Eigen::Quaterniond& q = q_world_from_sensor[i];
-    append(std::to_chars(field, field + sizeof field, t_s[i]));
-    for (const double component : {q.w(), q.x(), q.y(), q.z()}) {
-      text += ',';
-      // to_chars writes "-nan" for a NaN with its sign bit set; unknown is just "nan".
-      if (std::isnan(component)) {
-        text += "nan";
-        continue;
-      }
-      append(std::to_chars(field, field + sizeof field, component, std::chars_format::general,
-                           kDigits));
-    }
+    appendCsvNumber(text, t_s[i]);
+    for (const double component : {q.w(), q.x(), q.y(), q.z()}) appendCsvNumber(text += ',', component, kDigits);
     text += '\n';
   }
 

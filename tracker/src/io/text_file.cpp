@@ -1,6 +1,8 @@
 #include "armtracker/io/text_file.hpp"
 
 #include <cerrno>
+#include <charconv>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -29,6 +31,18 @@ void writeTextFile(const std::filesystem::path& file, std::string_view text) {
   // Errors such as a full disk show only when the buffer is flushed, at close.
   stream.close();
   if (!stream) throw fail("write");
+}
+
+void appendCsvNumber(std::string& out, double value, int significant_digits) {
+  if (std::isnan(value)) {
+    out += "nan";
+    return;
+  }
+  char field[64];
+  const auto written = significant_digits > 0
+                           ? std::to_chars(field, field + sizeof field, value, std::chars_format::general, significant_digits)
+                           : std::to_chars(field, field + sizeof field, value);
+  out.append(field, written.ptr);
 }
 
 }  // namespace armtracker::io

@@ -314,4 +314,17 @@ std::vector<SimSample> simulate(const ArmTrajectory& trajectory, const SensorMod
   return samples;
 }
 
+io::ArmRecording toRecording(const std::vector<SimSample>& samples) {
+  io::ArmRecording out;
+  out.samples.reserve(samples.size());
+  out.pot_raw.reserve(samples.size());
+  out.truth.reserve(samples.size());
+  for (const SimSample& s : samples) {
+    out.samples.push_back(s.imu);
+    out.pot_raw.push_back(s.pot_raw);
+    out.truth.push_back({s.truth.q_G_from_upperarm, s.truth.elbow_rad, s.truth.elbow_G_m, s.truth.wrist_G_m});
+  }
+  return out;
+}
+
 }  // namespace armtracker::sim

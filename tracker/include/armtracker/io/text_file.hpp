@@ -13,4 +13,9 @@ std::string readTextFile(const std::filesystem::path& file);
 // reason" or "cannot write 'FILE': reason" (checked after close, where a full disk shows).
 void writeTextFile(const std::filesystem::path& file, std::string_view text);
 
+// Appends a number as CSV text, independent of the locale: the shortest text that reads back
+// exactly (significant_digits = 0), or %.Ng; NaN as "nan" (to_chars would write "-nan" for a
+// NaN with its sign bit set, and unknown is just unknown).
+void appendCsvNumber(std::string& out, double value, int significant_digits = 0);
+
 }  // namespace armtracker::io

@@ -22,6 +22,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "armtracker/io/arm_recording.hpp"
 #include "armtracker/kinematics/arm_kinematics.hpp"
 #include "armtracker/sensors/imu_sample.hpp"
 #include "armtracker/sim/arm_motion.hpp"
@@ -175,6 +176,10 @@ std::vector<SimSample> simulate(const ArmTrajectory& trajectory, const SensorMod
 // gravity (−g z_G). r = lever_upperarm_m in the upper-arm frame.
 Eigen::Vector3d specificForce_G_mps2(const ArmTrajectory& trajectory, const Eigen::Vector3d& lever_upperarm_m,
                                      double t_s);
+
+// The samples as a recording in the project's format (readings, pot_raw and the truth), as
+// `armtracker simulate` writes it and the tracking reads it.
+io::ArmRecording toRecording(const std::vector<SimSample>& samples);
 
 // Counts the potentiometer would read with noise off (before rounding and clipping).
 double potentiometerCountsNoiseFree(const SensorModelParams& params, double elbow_rad);
