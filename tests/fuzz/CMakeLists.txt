@@ -1,9 +1,9 @@
 # libFuzzer targets for every parser of outside input: UM7 packets, link frames, recording
-# CSV, parameter files, pose datagrams, glTF. Off by default; they need clang (Debian's
+# CSV, parameter files, JSON profiles and presets, pose datagrams, glTF. Off by default; they need clang (Debian's
 # clang 14 ships libFuzzer). .ci/fuzz builds and runs them all for a bounded time:
 #   CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DARMTRACKER_BUILD_FUZZERS=ON \
 #       -DARMTRACKER_BUILD_TESTS=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
-#   cmake --build build-fuzz --target fuzz_um7 fuzz_link fuzz_recording_csv fuzz_params fuzz_datagram fuzz_gltf
+#   cmake --build build-fuzz --target fuzz_um7 fuzz_link fuzz_recording_csv fuzz_params fuzz_profile fuzz_datagram fuzz_gltf
 #   build-fuzz/tests/fuzz/fuzz_um7 -max_total_time=60 tests/fuzz/corpus/um7
 #   build-fuzz/tests/fuzz/fuzz_link -max_total_time=60 tests/fuzz/corpus/link
 # (give a scratch directory first to keep new inputs out of the seed corpus:
@@ -42,3 +42,13 @@ foreach(target recording_csv params datagram gltf)
   target_link_libraries(fuzz_${target} PRIVATE armtracker_core)
 endforeach()
 target_link_libraries(fuzz_gltf PRIVATE armtracker_assets)
+
+find_package(nlohmann_json 3 REQUIRED)
+# The JSON readers live in engine/ui beside the panels; their three sources need only the core
+# and nlohmann, so the target takes them without ImGui, GLFW or GL.
+add_executable(fuzz_profile fuzz_profile.cpp ${CMAKE_SOURCE_DIR}/engine/ui/src/config_store.cpp
+                            ${CMAKE_SOURCE_DIR}/engine/ui/src/filter_knobs.cpp ${CMAKE_SOURCE_DIR}/engine/ui/src/json_fields.cpp)
+target_include_directories(fuzz_profile PRIVATE ${CMAKE_SOURCE_DIR}/engine/ui/include)
+target_compile_options(fuzz_profile PRIVATE ${ARMTRACKER_FUZZ_FLAGS} ${ARMTRACKER_WARNINGS})
+target_link_options(fuzz_profile PRIVATE ${ARMTRACKER_FUZZ_FLAGS})
+target_link_libraries(fuzz_profile PRIVATE armtracker_core nlohmann_json::nlohmann_json)

@@ -1,18 +1,12 @@
-// libFuzzer target: the recording readers (csv_table's parser under readArmRecording and
-// readImuCsv) on any bytes. A file is the only way in (the readers take a path), so each
-// input is written to one scratch file in /dev/shm (or TMPDIR) first. Invariants: no crash or
-// sanitizer report; the only exception is CsvError; what is accepted is consistent (one
-// truth / pot / elbow value per sample, unit truth quaternions, the in-memory parser agrees
-// on the row count).
+// libFuzzer target: the recording readers (csv_table's parser under parseArmRecording and
+// parseImuCsv, the in-memory halves of readArmRecording and readImuCsv) on any bytes.
+// Invariants: no crash or sanitizer report; the only exception is CsvError, naming the
+// input and a line that exists; what is accepted is consistent (one truth / pot / elbow
+// value per sample, unit truth quaternions, the bare column parser agrees on the row count).
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <string>
 #include <string_view>
-#include <unistd.h>
 
 #include "armtracker/io/arm_recording.hpp"
 #include "armtracker/io/csv_table.hpp"
@@ -26,24 +20,17 @@ void check(bool ok) {
   if (!ok) __builtin_trap();
 }
 
-const std::filesystem::path& scratchFile() {
-  static const std::filesystem::path file = [] {
-    const std::filesystem::path dir = std::filesystem::exists("/dev/shm") ? "/dev/shm" : std::filesystem::temp_directory_path();
-    return dir / ("armtracker-fuzz-csv-" + std::to_string(::getpid()) + ".csv");
-  }();
-  return file;
-}
+constexpr std::string_view kName = "fuzz.csv";
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  {
-    std::ofstream out(scratchFile(), std::ios::binary | std::ios::trunc);
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  }
+  std::size_t lines = 1;
+  for (const char c : text) lines += c == '\n' ? 1 : 0;
+  const auto named = [&](const CsvError& e) { check(e.file() == kName && e.line() <= lines); };
   try {
-    const ArmRecording r = readArmRecording(scratchFile());
+    const ArmRecording r = parseArmRecording(text, kName);
     check(r.pot_raw.empty() || r.pot_raw.size() == r.samples.size());
     check(r.elbow_rad.empty() || r.elbow_rad.size() == r.samples.size());
     check(r.truth.empty() || r.truth.size() == r.samples.size());
@@ -51,16 +38,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const ArmTruth& truth : r.truth) {
       if (truth.q_G_from_upperarm.coeffs().allFinite()) check(std::abs(truth.q_G_from_upperarm.norm() - 1.0) < 0.02);
     }
-    const CsvColumns table = parseCsvColumns(text, "fuzz.csv", {"t"});
+    const CsvColumns table = parseCsvColumns(text, kName, {"t"});
     check(table.rows() == r.samples.size());
-  } catch (const CsvError&) {
+  } catch (const CsvError& e) {
+    named(e);
   }
   try {
-    const ImuRecording r = readImuCsv(scratchFile());
+    const ImuRecording r = parseImuCsv(text, kName);
     check(r.truth_q_world_from_sensor.empty() || r.truth_q_world_from_sensor.size() == r.samples.size());
     check(r.movement.empty() || r.movement.size() == r.samples.size());
     for (const unsigned char m : r.movement) check(m == 0 || m == 1);
-  } catch (const CsvError&) {
+  } catch (const CsvError& e) {
+    named(e);
   }
   return 0;
 }

@@ -57,12 +57,16 @@ void writeArmRecording(const std::filesystem::path& file, const ArmRecording& r)
 }
 
 ArmRecording readArmRecording(const std::filesystem::path& file) {
+  return parseArmRecording(readCsvText(file), file.string());
+}
+
+ArmRecording parseArmRecording(std::string_view text, std::string_view display_name) {
   ArmRecording out;
-  ImuRecording imu = readImuCsv(file);  // IMU columns and the truth quaternion, validated
+  ImuRecording imu = parseImuCsv(text, display_name);  // IMU columns and the truth quaternion, validated
   out.samples = std::move(imu.samples);
   std::vector<std::string_view> optional = {"pot_raw", "elbow_deg"};
   optional.insert(optional.end(), std::begin(kTruthPositionColumns), std::end(kTruthPositionColumns));
-  const CsvColumns extra = readCsvColumns(file, std::span<const std::string_view>{}, optional);
+  const CsvColumns extra = parseCsvColumns(text, display_name, std::span<const std::string_view>{}, optional);
 
   if (const auto index = extra.indexOf("pot_raw")) {
     const auto& counts = extra.values[*index];
@@ -84,7 +88,7 @@ ArmRecording readArmRecording(const std::filesystem::path& file) {
   const bool has_q = !imu.truth_q_world_from_sensor.empty();
   if (position_columns != 0 || has_q) {
     if (position_columns != std::size(kTruthPositionColumns) || !has_q) {
-      throw CsvError(file.string(), extra.header_line, 0, "", "an incomplete set of truth columns",
+      throw CsvError(std::string(display_name), extra.header_line, 0, "", "an incomplete set of truth columns",
                      "all of true_q_w..z, true_elbow_deg, true_elbow_x..z, true_wrist_x..z, or none");
     }
     const auto col = [&](std::string_view name) -> const std::vector<double>& { return *extra.find(name); };

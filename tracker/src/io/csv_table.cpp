@@ -293,9 +293,7 @@ CsvColumns parseCsvColumns(std::string_view text, std::string_view display_name,
   return table;
 }
 
-CsvColumns readCsvColumns(const std::filesystem::path& file,
-                          std::span<const std::string_view> required,
-                          std::span<const std::string_view> optional) {
+std::string readCsvText(const std::filesystem::path& file) {
   const std::string display_name = file.string();
   // One read of the whole file: the recordings are a few MB, and parsing from memory is
   // what makes the reader fast.
@@ -324,7 +322,13 @@ CsvColumns readCsvColumns(const std::filesystem::path& file,
     if (read < sizeof buffer) break;
   }
   if (std::ferror(stream.get()) != 0) throw fail("cannot read file");
-  return parseCsvColumns(text, display_name, required, optional);
+  return text;
+}
+
+CsvColumns readCsvColumns(const std::filesystem::path& file,
+                          std::span<const std::string_view> required,
+                          std::span<const std::string_view> optional) {
+  return parseCsvColumns(readCsvText(file), file.string(), required, optional);
 }
 
 }  // namespace armtracker::io

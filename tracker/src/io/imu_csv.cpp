@@ -57,13 +57,15 @@ Eigen::Vector3d vectorAt(const CsvColumns& table, std::size_t first_column, std:
 
 }  // namespace
 
-ImuRecording readImuCsv(const std::filesystem::path& file) {
+ImuRecording readImuCsv(const std::filesystem::path& file) { return parseImuCsv(readCsvText(file), file.string()); }
+
+ImuRecording parseImuCsv(std::string_view csv_text, std::string_view display_name) {
   std::array<std::string_view, 9> optional{};
   std::size_t n = 0;
   for (std::string_view name : kTruth) optional[n++] = name;
   for (std::string_view name : kTrueTruth) optional[n++] = name;
   optional[n++] = kMovement;
-  const CsvColumns table = readCsvColumns(file, kRequired, optional);
+  const CsvColumns table = parseCsvColumns(csv_text, display_name, kRequired, optional);
 
   // readCsvColumns lists the required columns first, in the order asked.
   constexpr std::size_t kT = 0;

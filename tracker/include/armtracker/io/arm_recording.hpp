@@ -45,5 +45,7 @@ void writeArmRecording(const std::filesystem::path& file, const ArmRecording& re
 // pot_raw that is not a whole number in [0, 65535], a partial set of truth columns, or a truth
 // quaternion that is not unit.
 ArmRecording readArmRecording(const std::filesystem::path& file);
+// The same, for text already in memory; `display_name` stands for the file in errors.
+ArmRecording parseArmRecording(std::string_view text, std::string_view display_name);
 
 }  // namespace armtracker::io

@@ -79,6 +79,10 @@ struct CsvColumns {
                      std::string expected) const;
 };
 
+// Reads `file` whole (one read: the recordings are a few MB, and parsing from memory is what
+// makes the readers fast). Throws CsvError when it cannot be opened or read, or is a directory.
+std::string readCsvText(const std::filesystem::path& file);
+
 // Reads `file` whole and parses the requested columns. A name requested twice, or both
 // required and optional, is a programmer error: std::invalid_argument.
 // Throws CsvError when the file cannot be read, a required column is missing, a requested

@@ -32,6 +32,8 @@ struct ImuRecording {
 // [0.99, 1.01] (columns mixed up, or not a unit quaternion), a movement value other than 0
 // or 1.
 ImuRecording readImuCsv(const std::filesystem::path& file);
+// The same, for text already in memory; `display_name` stands for the file in errors.
+ImuRecording parseImuCsv(std::string_view text, std::string_view display_name);
 
 // Writes "t,q_w,q_x,q_y,q_z" and one row per quaternion: t with the shortest text that
 // reads back exactly, the components with 9 significant digits (%.9g, ~1e-9 rad). NaN is
