@@ -1,6 +1,6 @@
 #version 330 core
 // glTF PBR metallic-roughness (glTF 2.0 spec, Appendix B): GGX distribution, Smith-GGX
-// correlated visibility, Schlick Fresnel; a shadowed key light, an unshadowed fill and a
+// correlated visibility, Schlick Fresnel; a shadowed key light, an unshadowed diffuse fill and a
 // sky/ground hemisphere ambient. Output is linear; the sRGB framebuffer encodes it.
 in vec3 v_world_position;
 in vec3 v_world_normal;
@@ -82,7 +82,9 @@ void main() {
   vec3 v = normalize(u_camera_world - v_world_position);
   if (!gl_FrontFacing) n = -n;  // double-sided materials light their back faces too
   vec3 color = kPi * u_key_color * brdf(n, v, u_key_direction, base.rgb, metallic, roughness) * shadowFactor(n);
-  color += kPi * u_fill_color * brdf(n, v, u_fill_direction, base.rgb, metallic, roughness);
+  // The fill only lifts the shadowed side: diffuse alone (its highlight would be a second,
+  // fainter one beside the key's), which halves the lighting cost per pixel.
+  color += u_fill_color * (1.0 - metallic) * base.rgb * clamp(dot(n, u_fill_direction), 0.0, 1.0);
   float up = n.y * 0.5 + 0.5;
   color += base.rgb * (1.0 - 0.5 * metallic) * mix(u_ground_color, u_sky_color, up);
   color += u_emissive_factor;

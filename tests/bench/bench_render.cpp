@@ -1,6 +1,6 @@
 // Render speed, headless (EGL), 1280x720 with 4x MSAA: the default scene (the shipped human,
 // PBR, shadow pass, floor grid, trails, gizmo) against a bare unlit draw of the same skinned
-// mesh into the same target, in the same process; then the age of the newest tracker sample
+// mesh into the same target, in the same process, the two interleaved frame by frame; then the age of the newest tracker sample
 // when the frame that shows it is complete, with the simulator streaming through the real
 // pipeline. A plain harness: it prints figures, it asserts nothing.
 //
@@ -52,30 +52,47 @@ double processCpuMs() {
 }
 
 struct FrameTimes {
-  std::vector<double> wall_ms;
-  double cpu_ms_per_frame = 0.0;
+  std::vector<double> wall_ms, cpu_ms;
 };
 
-FrameTimes timeFrames(gfx::Renderer& renderer, const view::ArmView& arm_view, gfx::RenderTarget& target,
-                      gfx::ShadingMode mode, int frames) {
+// One frame of `mode`, to completion (glFinish): wall and whole-process CPU time.
+void timeFrame(gfx::Renderer& renderer, const gfx::FrameScene& scene, gfx::RenderTarget& target, gfx::ShadingMode mode,
+               FrameTimes& times) {
+  const double cpu_start_ms = processCpuMs();
+  const auto start = Clock::now();
+  target.bind();
+  renderer.draw(scene, target.width(), target.height(), mode);
+  target.resolve();
+  glFinish();
+  times.wall_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+  times.cpu_ms.push_back(processCpuMs() - cpu_start_ms);
+}
+
+// The two modes interleaved frame by frame on the same poses, so that whatever else the
+// machine does in the meantime weighs on both alike; the ratio is the median of the
+// per-frame ratios.
+struct Comparison {
+  FrameTimes full, bare;
+  std::vector<double> wall_ratio, cpu_ratio;
+};
+
+Comparison compareModes(gfx::Renderer& renderer, const view::ArmView& arm_view, gfx::RenderTarget& target, int frames) {
   const auto camera = arm_view.defaultCamera();
   std::vector<view::ArmPoseSample> history;
-  FrameTimes times;
-  double cpu_start_ms = 0.0;
+  Comparison c;
+  FrameTimes warm_up;
   for (int f = -5; f < frames; ++f) {  // 5 warm-up frames
-    if (f == 0) cpu_start_ms = processCpuMs();
-    const auto sample = poseAt(f + 5);
-    history.push_back(sample);
+    history.push_back(poseAt(f + 5));
     if (history.size() > 240) history.erase(history.begin());
-    const auto start = Clock::now();
-    target.bind();
-    renderer.draw(arm_view.scene(sample, history, camera), target.width(), target.height(), mode);
-    target.resolve();
-    glFinish();
-    if (f >= 0) times.wall_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    const gfx::FrameScene scene = arm_view.scene(history.back(), history, camera);
+    timeFrame(renderer, scene, target, gfx::ShadingMode::kFull, f < 0 ? warm_up : c.full);
+    timeFrame(renderer, scene, target, gfx::ShadingMode::kUnlitBaseline, f < 0 ? warm_up : c.bare);
+    if (f >= 0) {
+      c.wall_ratio.push_back(c.full.wall_ms.back() / c.bare.wall_ms.back());
+      c.cpu_ratio.push_back(c.full.cpu_ms.back() / c.bare.cpu_ms.back());
+    }
   }
-  times.cpu_ms_per_frame = (processCpuMs() - cpu_start_ms) / frames;
-  return times;
+  return c;
 }
 
 }  // namespace
@@ -94,16 +111,15 @@ int main(int argc, char** argv) {
   std::printf("bench_render: %s; %s\nmodel %s: %zu triangles; 1280x720, 4x MSAA, %d frames each\n", context.platform().c_str(),
               context.renderer().c_str(), model.c_str(), arm_view.triangleCount(), frames);
 
-  const auto full = timeFrames(renderer, arm_view, target, gfx::ShadingMode::kFull, frames);
-  const auto bare = timeFrames(renderer, arm_view, target, gfx::ShadingMode::kUnlitBaseline, frames);
-  const double full_ms = percentile(full.wall_ms, 0.5), bare_ms = percentile(bare.wall_ms, 0.5);
+  const Comparison c = compareModes(renderer, arm_view, target, frames);
+  const double full_ms = percentile(c.full.wall_ms, 0.5), bare_ms = percentile(c.bare.wall_ms, 0.5);
   std::printf("%-44s %9s %9s %8s %12s\n", "", "median ms", "p99 ms", "fps", "CPU ms/frame");
   std::printf("%-44s %9.2f %9.2f %8.1f %12.2f\n", "default scene (PBR, shadows, floor, trails)", full_ms,
-              percentile(full.wall_ms, 0.99), 1000.0 / full_ms, full.cpu_ms_per_frame);
+              percentile(c.full.wall_ms, 0.99), 1000.0 / full_ms, percentile(c.full.cpu_ms, 0.5));
   std::printf("%-44s %9.2f %9.2f %8.1f %12.2f\n", "baseline: bare unlit draw of the same mesh", bare_ms,
-              percentile(bare.wall_ms, 0.99), 1000.0 / bare_ms, bare.cpu_ms_per_frame);
-  std::printf("ratio default / baseline: %.2f wall, %.2f CPU (aim <= 2)\n", full_ms / bare_ms,
-              full.cpu_ms_per_frame / bare.cpu_ms_per_frame);
+              percentile(c.bare.wall_ms, 0.99), 1000.0 / bare_ms, percentile(c.bare.cpu_ms, 0.5));
+  std::printf("ratio default / baseline, median of per-frame pairs: %.2f wall, %.2f CPU (aim <= 2)\n",
+              percentile(c.wall_ratio, 0.5), percentile(c.cpu_ratio, 0.5));
 
   // Sample age: the simulator streams at 100 Hz through the pipeline while frames render.
   pipeline::PipelineParams params;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "armtracker/gfx/shader_interface.hpp"
+#include "armtracker/gfx/shadow_proxy.hpp"
 
 namespace armtracker::gfx {
 namespace {
@@ -19,6 +20,33 @@ struct PackedVertex {
   float weights[4];
   std::uint16_t joints[4];
 };
+
+// A vertex array over `vertex_buffer` (PackedVertex, as mesh.vert reads it) drawing
+// `indices`, uploaded into a new element buffer returned in `index_buffer`.
+GLuint vertexArray(GLuint vertex_buffer, GLuint& index_buffer, const std::vector<std::uint32_t>& indices) {
+  GLuint vertex_array = 0;
+  glGenVertexArrays(1, &vertex_array);
+  glBindVertexArray(vertex_array);
+  glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer);
+  const auto stride = static_cast<GLsizei>(sizeof(PackedVertex));
+  auto offset = [](std::size_t bytes) { return reinterpret_cast<const void*>(bytes); };
+  glEnableVertexAttribArray(si::kPosition);
+  glVertexAttribPointer(si::kPosition, 3, GL_FLOAT, GL_FALSE, stride, offset(offsetof(PackedVertex, position)));
+  glEnableVertexAttribArray(si::kNormal);
+  glVertexAttribPointer(si::kNormal, 3, GL_FLOAT, GL_FALSE, stride, offset(offsetof(PackedVertex, normal)));
+  glEnableVertexAttribArray(si::kUv0);
+  glVertexAttribPointer(si::kUv0, 2, GL_FLOAT, GL_FALSE, stride, offset(offsetof(PackedVertex, uv0)));
+  glEnableVertexAttribArray(si::kWeights);
+  glVertexAttribPointer(si::kWeights, 4, GL_FLOAT, GL_FALSE, stride, offset(offsetof(PackedVertex, weights)));
+  glEnableVertexAttribArray(si::kJoints);
+  glVertexAttribIPointer(si::kJoints, 4, GL_UNSIGNED_SHORT, stride, offset(offsetof(PackedVertex, joints)));
+  glGenBuffers(1, &index_buffer);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, index_buffer);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
+               GL_STATIC_DRAW);
+  glBindVertexArray(0);
+  return vertex_array;
+}
 
 GpuPrimitive upload(const assets::Primitive& primitive) {
   const std::size_t n = primitive.positions.size();
@@ -36,28 +64,15 @@ GpuPrimitive upload(const assets::Primitive& primitive) {
   gpu.material = primitive.material;
   gpu.index_count = static_cast<GLsizei>(primitive.indices.size());
   gpu.vertex_count = static_cast<GLsizei>(n);
-  glGenVertexArrays(1, &gpu.vertex_array);
-  glBindVertexArray(gpu.vertex_array);
   glGenBuffers(1, &gpu.vertex_buffer);
   glBindBuffer(GL_ARRAY_BUFFER, gpu.vertex_buffer);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(PackedVertex)), vertices.data(),
                GL_STATIC_DRAW);
-  const auto stride = static_cast<GLsizei>(sizeof(PackedVertex));
-  auto offset = [](std::size_t bytes) { return reinterpret_cast<const void*>(bytes); };
-  glEnableVertexAttribArray(si::kPosition);
-  glVertexAttribPointer(si::kPosition, 3, GL_FLOAT, GL_FALSE, stride, offset(offsetof(PackedVertex, position)));
-  glEnableVertexAttribArray(si::kNormal);
-  glVertexAttribPointer(si::kNormal, 3, GL_FLOAT, GL_FALSE, stride, offset(offsetof(PackedVertex, normal)));
-  glEnableVertexAttribArray(si::kUv0);
-  glVertexAttribPointer(si::kUv0, 2, GL_FLOAT, GL_FALSE, stride, offset(offsetof(PackedVertex, uv0)));
-  glEnableVertexAttribArray(si::kWeights);
-  glVertexAttribPointer(si::kWeights, 4, GL_FLOAT, GL_FALSE, stride, offset(offsetof(PackedVertex, weights)));
-  glEnableVertexAttribArray(si::kJoints);
-  glVertexAttribIPointer(si::kJoints, 4, GL_UNSIGNED_SHORT, stride, offset(offsetof(PackedVertex, joints)));
-  glGenBuffers(1, &gpu.index_buffer);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.index_buffer);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(primitive.indices.size() * sizeof(std::uint32_t)),
-               primitive.indices.data(), GL_STATIC_DRAW);
+  gpu.vertex_array = vertexArray(gpu.vertex_buffer, gpu.index_buffer, primitive.indices);
+  const std::vector<std::uint32_t> proxy =
+      shadowProxyIndices(primitive.positions, primitive.indices, shadowProxyCell_m(primitive.positions));
+  gpu.shadow_index_count = static_cast<GLsizei>(proxy.size());
+  gpu.shadow_vertex_array = vertexArray(gpu.vertex_buffer, gpu.shadow_index_buffer, proxy);
   glBindVertexArray(0);
   return gpu;
 }
@@ -121,8 +136,10 @@ GpuModel::~GpuModel() {
   for (auto& mesh : meshes_) {
     for (auto& p : mesh) {
       glDeleteVertexArrays(1, &p.vertex_array);
+      glDeleteVertexArrays(1, &p.shadow_vertex_array);
       glDeleteBuffers(1, &p.vertex_buffer);
       glDeleteBuffers(1, &p.index_buffer);
+      glDeleteBuffers(1, &p.shadow_index_buffer);
     }
   }
   for (GLuint t : srgb_textures_) glDeleteTextures(1, &t);

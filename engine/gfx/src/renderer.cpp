@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -113,12 +114,28 @@ std::string Renderer::reloadIfChanged() {
 }
 
 glm::mat4 Renderer::lightClipFromWorld(const FrameScene& scene) const {
-  // An orthographic box around the figure, looking down the key light.
+  // An orthographic box looking down the key light, fitted across the light to the figure:
+  // its joints and node origins with a margin for the flesh around them (a hand reaches
+  // ~0.2 m past its joint), so the map's texels are spent on what casts shadows. Without a
+  // model, a fixed 3.2 m box around the camera target.
   const glm::vec3 centre = scene.camera.target_world;
-  const float half_extent_m = 1.6f;
   const glm::vec3 eye = centre + scene.lights.key_direction * 4.0f;
   const glm::vec3 up = std::abs(scene.lights.key_direction.y) > 0.95f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
-  return glm::ortho(-half_extent_m, half_extent_m, -half_extent_m, half_extent_m, 0.5f, 8.0f) * glm::lookAt(eye, centre, up);
+  const glm::mat4 light_from_world = glm::lookAt(eye, centre, up);
+  glm::vec2 lo(-1.6f), hi(1.6f);
+  if (!scene.node_globals.empty()) {
+    constexpr float kMargin_m = 0.3f;
+    lo = glm::vec2(std::numeric_limits<float>::max());
+    hi = -lo;
+    for (const glm::mat4& node : scene.node_globals) {
+      const glm::vec2 p(light_from_world * scene.world_from_model * node[3]);
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+    lo -= kMargin_m;
+    hi += kMargin_m;
+  }
+  return glm::ortho(lo.x, hi.x, lo.y, hi.y, 0.5f, 8.0f) * light_from_world;
 }
 
 void Renderer::drawModel(const FrameScene& scene, const ShaderProgram& program, const glm::mat4& clip_from_world,
@@ -163,8 +180,9 @@ void Renderer::drawModel(const FrameScene& scene, const ShaderProgram& program, 
         glUniform1f(program.uniform("u_alpha_cutoff"), m.alpha_cutoff);
         if (m.double_sided) glDisable(GL_CULL_FACE); else glEnable(GL_CULL_FACE);
       }
-      glBindVertexArray(primitive.vertex_array);
-      glDrawElements(GL_TRIANGLES, primitive.index_count, GL_UNSIGNED_INT, nullptr);
+      // The shadow map takes the coarser proxy of the same vertices (shadow_proxy.hpp).
+      glBindVertexArray(depth_only ? primitive.shadow_vertex_array : primitive.vertex_array);
+      glDrawElements(GL_TRIANGLES, depth_only ? primitive.shadow_index_count : primitive.index_count, GL_UNSIGNED_INT, nullptr);
     }
   }
   glBindVertexArray(0);
@@ -262,6 +280,39 @@ void Renderer::drawRibbons(const FrameScene& scene, const glm::mat4& clip_from_w
   glBindVertexArray(0);
 }
 
+// A square of floor centred under the camera target, lit and shadowed by the key light.
+void Renderer::drawFloor(const FrameScene& scene, const glm::mat4& clip_from_world, const glm::mat4& light_clip_from_world,
+                         bool depth_tested) {
+  const float half_m = 6.0f;
+  const glm::vec3 c(scene.camera.target_world.x, scene.floor_height_m, scene.camera.target_world.z);
+  const float quad[18] = {c.x - half_m, c.y, c.z - half_m, c.x - half_m, c.y, c.z + half_m, c.x + half_m, c.y, c.z + half_m,
+                          c.x - half_m, c.y, c.z - half_m, c.x + half_m, c.y, c.z + half_m, c.x + half_m, c.y, c.z - half_m};
+  const ShaderProgram& floor = programs_.floor;
+  floor.use();
+  setMat4(floor, "u_clip_from_world", clip_from_world);
+  setMat4(floor, "u_light_clip_from_world", light_clip_from_world);
+  setVec3(floor, "u_floor_color", {0.13f, 0.135f, 0.14f});
+  setVec3(floor, "u_line_color", {0.17f, 0.18f, 0.2f});
+  setVec3(floor, "u_camera_world", scene.camera.position());
+  setVec3(floor, "u_key_direction", scene.lights.key_direction);
+  setVec3(floor, "u_key_color", scene.lights.key_color * 0.35f);
+  setVec3(floor, "u_sky_color", scene.lights.sky_color);
+  glUniform1f(floor.uniform("u_exposure"), scene.lights.exposure);
+  glUniform1i(floor.uniform("u_shadow_map"), si::kShadowUnit);
+  glBindVertexArray(floor_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, floor_vbo_);
+  glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof quad, quad);
+  glDisable(GL_CULL_FACE);
+  if (!depth_tested) {
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+  }
+  glDrawArrays(GL_TRIANGLES, 0, 6);
+  glDepthMask(GL_TRUE);
+  glEnable(GL_DEPTH_TEST);
+  glBindVertexArray(0);
+}
+
 void Renderer::draw(const FrameScene& scene, int width, int height, ShadingMode mode) {
   const float aspect = static_cast<float>(width) / static_cast<float>(std::max(height, 1));
   const glm::mat4 clip_from_world = scene.camera.clipFromWorld(aspect);
@@ -285,7 +336,14 @@ void Renderer::draw(const FrameScene& scene, int width, int height, ShadingMode 
   glActiveTexture(GL_TEXTURE0 + si::kShadowUnit);
   glBindTexture(GL_TEXTURE_2D, shadow_depth_);
 
-  // The figure first: depth testing then rejects the floor behind it.
+  // The floor first, with neither depth test nor depth write: seen from above it can hide
+  // nothing (the figure stands on it), so the figure simply paints over it. On a software
+  // rasteriser that saves a screen's worth of per-sample depth reads and writes. From below,
+  // it is drawn last and depth-tested, and hides the figure as a real floor would.
+  const bool below_floor = eye.y < scene.floor_height_m;
+  if (!below_floor) drawFloor(scene, clip_from_world, light_clip_from_world, false);
+
+  // The figure, depth-tested against itself only.
   const ShaderProgram& mesh = programs_.mesh;
   mesh.use();
   setMat4(mesh, "u_light_clip_from_world", light_clip_from_world);
@@ -301,30 +359,7 @@ void Renderer::draw(const FrameScene& scene, int width, int height, ShadingMode 
   glUniform1i(mesh.uniform("u_metallic_roughness_texture"), si::kMetallicRoughnessUnit);
   glUniform1i(mesh.uniform("u_shadow_map"), si::kShadowUnit);
   drawModel(scene, mesh, clip_from_world, false);
-
-  // Floor: a square centred under the camera target.
-  const float half_m = 6.0f;
-  const glm::vec3 c(scene.camera.target_world.x, scene.floor_height_m, scene.camera.target_world.z);
-  const float quad[18] = {c.x - half_m, c.y, c.z - half_m, c.x - half_m, c.y, c.z + half_m, c.x + half_m, c.y, c.z + half_m,
-                          c.x - half_m, c.y, c.z - half_m, c.x + half_m, c.y, c.z + half_m, c.x + half_m, c.y, c.z - half_m};
-  const ShaderProgram& floor = programs_.floor;
-  floor.use();
-  setMat4(floor, "u_clip_from_world", clip_from_world);
-  setMat4(floor, "u_light_clip_from_world", light_clip_from_world);
-  setVec3(floor, "u_floor_color", {0.13f, 0.135f, 0.14f});
-  setVec3(floor, "u_line_color", {0.17f, 0.18f, 0.2f});
-  setVec3(floor, "u_camera_world", eye);
-  setVec3(floor, "u_key_direction", lights.key_direction);
-  setVec3(floor, "u_key_color", lights.key_color * 0.35f);
-  setVec3(floor, "u_sky_color", lights.sky_color);
-  glUniform1f(floor.uniform("u_exposure"), lights.exposure);
-  glUniform1i(floor.uniform("u_shadow_map"), si::kShadowUnit);
-  glBindVertexArray(floor_vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, floor_vbo_);
-  glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof quad, quad);
-  glDisable(GL_CULL_FACE);
-  glDrawArrays(GL_TRIANGLES, 0, 6);
-
+  if (below_floor) drawFloor(scene, clip_from_world, light_clip_from_world, true);
 
   drawRibbons(scene, clip_from_world);
 }

@@ -1,5 +1,6 @@
 #pragma once
-// An assets::Model's GPU resources: one vertex array per primitive, textures, and the draw
+// An assets::Model's GPU resources: per primitive a vertex array (and a coarser one for the
+// shadow map over the same vertex buffer), textures, and the draw
 // list (which node draws which mesh with which skin). Owns its GL objects; the context that
 // created it must be current when it is destroyed.
 #include <vector>
@@ -15,6 +16,10 @@ struct GpuPrimitive {
   GLuint index_buffer = 0;
   GLsizei index_count = 0;
   GLsizei vertex_count = 0;
+  // The shadow pass's coarser triangles over the same vertices (shadow_proxy.hpp).
+  GLuint shadow_vertex_array = 0;
+  GLuint shadow_index_buffer = 0;
+  GLsizei shadow_index_count = 0;
   int material = -1;  // index into the model's materials, -1 = glTF's default material
 };
 

@@ -82,6 +82,8 @@ class Renderer {
   void drawModel(const FrameScene& scene, const ShaderProgram& program, const glm::mat4& clip_from_world, bool depth_only);
   void drawShadowMap(const FrameScene& scene, const glm::mat4& light_clip_from_world);
   void drawRibbons(const FrameScene& scene, const glm::mat4& clip_from_world);
+  void drawFloor(const FrameScene& scene, const glm::mat4& clip_from_world, const glm::mat4& light_clip_from_world,
+                 bool depth_tested);
   glm::mat4 lightClipFromWorld(const FrameScene& scene) const;
 
   std::filesystem::path shader_dir_;
@@ -89,7 +91,7 @@ class Renderer {
   std::filesystem::file_time_type shader_time_;
   GLuint joints_ubo_ = 0;
   GLuint shadow_fbo_ = 0, shadow_depth_ = 0;
-  int shadow_size_ = 1024;  // 3 mm texels over the 3.2 m light box: enough for a figure, cheap on llvmpipe
+  int shadow_size_ = 512;  // 4 mm texels over a standing figure (lightClipFromWorld): cheap on llvmpipe
   GLuint floor_vao_ = 0, floor_vbo_ = 0;
   GLuint ribbon_vao_ = 0, ribbon_vbo_ = 0;
 };
