@@ -77,3 +77,22 @@ TEST_CASE("recording: an unwritable path is an error naming it") {
   CHECK_THROWS_WITH(io::writeArmRecording("/nonexistent-dir/x.csv", sampleRecording()),
                     doctest::Contains("/nonexistent-dir/x.csv"));
 }
+
+TEST_CASE("recording: text in memory parses as the file does, and its errors carry the given name") {
+  const auto file = tempFile("memory.csv");
+  io::writeArmRecording(file, sampleRecording());
+  const std::string text = io::readCsvText(file);
+  const io::ArmRecording from_file = io::readArmRecording(file);
+  std::filesystem::remove(file);
+  const io::ArmRecording from_text = io::parseArmRecording(text, "upload.csv");
+  REQUIRE(from_text.samples.size() == from_file.samples.size());
+  CHECK(from_text.pot_raw == from_file.pot_raw);
+  for (std::size_t i = 0; i < from_file.samples.size(); ++i) {
+    CHECK(from_text.samples[i].accel_sensor_mps2 == from_file.samples[i].accel_sensor_mps2);
+    CHECK(from_text.truth[i].elbow_G_m == from_file.truth[i].elbow_G_m);
+  }
+  const std::string partial_truth = "t,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z,true_elbow_x\n0,0,0,0,0,0,9.8,0,20,-40,0.3\n";
+  CHECK_THROWS_WITH_AS(io::parseArmRecording(partial_truth, "upload.csv"), doctest::Contains("upload.csv:1"), io::CsvError);
+  CHECK_THROWS_WITH_AS(io::parseImuCsv("t,gyr_x\n0,1\n", "upload.csv"), doctest::Contains("upload.csv"), io::CsvError);
+  CHECK_THROWS_WITH_AS(io::readCsvText(std::filesystem::temp_directory_path()), doctest::Contains("is a directory"), io::CsvError);
+}
