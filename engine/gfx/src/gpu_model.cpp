@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <string>
 
+#include <glm/common.hpp>
+
 #include "armtracker/gfx/shader_interface.hpp"
 #include "armtracker/gfx/shadow_proxy.hpp"
 
@@ -62,6 +64,13 @@ GpuPrimitive upload(const assets::Primitive& primitive) {
   }
   GpuPrimitive gpu;
   gpu.material = primitive.material;
+  if (n > 0) {
+    gpu.bounds_min = gpu.bounds_max = primitive.positions.front();
+    for (const glm::vec3& p : primitive.positions) {
+      gpu.bounds_min = glm::min(gpu.bounds_min, p);
+      gpu.bounds_max = glm::max(gpu.bounds_max, p);
+    }
+  }
   gpu.index_count = static_cast<GLsizei>(primitive.indices.size());
   gpu.vertex_count = static_cast<GLsizei>(n);
   glGenBuffers(1, &gpu.vertex_buffer);

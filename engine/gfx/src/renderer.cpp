@@ -114,10 +114,11 @@ std::string Renderer::reloadIfChanged() {
 }
 
 glm::mat4 Renderer::lightClipFromWorld(const FrameScene& scene) const {
-  // An orthographic box looking down the key light, fitted across the light to the figure:
-  // its joints and node origins with a margin for the flesh around them (a hand reaches
-  // ~0.2 m past its joint), so the map's texels are spent on what casts shadows. Without a
-  // model, a fixed 3.2 m box around the camera target.
+  // An orthographic box looking down the key light, fitted across the light to what casts
+  // shadows, so the map's texels are spent on it: every node origin (a skinned figure's
+  // joints) with a margin for the flesh around them (a hand reaches ~0.2 m past its joint),
+  // and the bounds of every rigid mesh where its node puts it. Without a model, a fixed
+  // 3.2 m box around the camera target.
   const glm::vec3 centre = scene.camera.target_world;
   const glm::vec3 eye = centre + scene.lights.key_direction * 4.0f;
   const glm::vec3 up = std::abs(scene.lights.key_direction.y) > 0.95f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
@@ -127,10 +128,25 @@ glm::mat4 Renderer::lightClipFromWorld(const FrameScene& scene) const {
     constexpr float kMargin_m = 0.3f;
     lo = glm::vec2(std::numeric_limits<float>::max());
     hi = -lo;
-    for (const glm::mat4& node : scene.node_globals) {
-      const glm::vec2 p(light_from_world * scene.world_from_model * node[3]);
+    const auto add = [&](const glm::mat4& light_from_local, const glm::vec3& point) {
+      const glm::vec2 p(light_from_local * glm::vec4(point, 1.0f));
       lo = glm::min(lo, p);
       hi = glm::max(hi, p);
+    };
+    const glm::mat4 light_from_model = light_from_world * scene.world_from_model;
+    for (const glm::mat4& node : scene.node_globals) add(light_from_model * node, glm::vec3(0.0f));
+    if (scene.gpu_model) {
+      for (const GpuDraw& draw : scene.gpu_model->draws()) {
+        if (draw.skin >= 0 || static_cast<std::size_t>(draw.node) >= scene.node_globals.size()) continue;
+        const glm::mat4 light_from_mesh = light_from_model * scene.node_globals[draw.node];
+        for (const GpuPrimitive& primitive : scene.gpu_model->meshes()[draw.mesh]) {
+          for (int corner = 0; corner < 8; ++corner) {
+            add(light_from_mesh, glm::vec3(corner & 1 ? primitive.bounds_max.x : primitive.bounds_min.x,
+                                           corner & 2 ? primitive.bounds_max.y : primitive.bounds_min.y,
+                                           corner & 4 ? primitive.bounds_max.z : primitive.bounds_min.z));
+          }
+        }
+      }
     }
     lo -= kMargin_m;
     hi += kMargin_m;

@@ -5,6 +5,8 @@
 // created it must be current when it is destroyed.
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "armtracker/assets/model.hpp"
 #include "armtracker/gfx/gl.hpp"
 
@@ -21,6 +23,7 @@ struct GpuPrimitive {
   GLuint shadow_index_buffer = 0;
   GLsizei shadow_index_count = 0;
   int material = -1;  // index into the model's materials, -1 = glTF's default material
+  glm::vec3 bounds_min{0.0f}, bounds_max{0.0f};  // of the positions, mesh space (bind pose)
 };
 
 struct GpuDraw {
