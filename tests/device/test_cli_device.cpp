@@ -37,12 +37,13 @@ TEST_CASE("cli: track --device records live from virtual-device, with corruption
   fs::create_directories(dir);
   const fs::path link = dir / "tty";
   // 12 s of motion at 4x real time (3 s of wall time), 1 % corruption, one unplug of 1 s of
-  // motion at 5 s; the tracker starts reading before the first frame.
+  // motion at 5 s; the tracker starts reading before the first frame and listens for 6 s, so a
+  // device that is slow to start on a loaded machine still streams all of it.
   const std::string device_command = std::string(ARMTRACKER_EXE) + " virtual-device --motion elbow_flexion_extension" +
                                      " --seconds 12 --pace 4 --corrupt 0.01 --unplug-every 5 --unplug-for 1 --link " +
                                      link.string() + " > " + (dir / "vd.log").string() + " 2>&1 &";
   REQUIRE(std::system(("sleep 0.3 && " + device_command).c_str()) == 0);
-  const Result track = run("track --device " + link.string() + " --seconds 4 --out " + (dir / "arm.csv").string());
+  const Result track = run("track --device " + link.string() + " --seconds 6 --out " + (dir / "arm.csv").string());
   INFO(track.output);
   CHECK(track.status == 0);
   CHECK(track.output.find("reconnects 1") != std::string::npos);
