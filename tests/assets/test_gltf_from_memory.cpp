@@ -3,6 +3,7 @@
 // names the caller's name in errors.
 #include <doctest/doctest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -43,4 +44,24 @@ TEST_CASE("loader: loadGltfFromMemory gives loadGltf's model for .glb and for .g
   // which file the caller meant.
   CHECK_THROWS_WITH_AS(assets::loadGltfFromMemory(bytesOf(gltf), "elsewhere.gltf", "/nonexistent-dir"),
                        doctest::Contains("elsewhere.gltf"), assets::AssetError);
+}
+
+TEST_CASE("loader: a URI naming a directory or a device is refused with its name, never read") {
+  // Found by fuzz_gltf: an image URI that resolved to the base directory, which tinygltf's own
+  // reader took for a file of 2^63 bytes.
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "armtracker-uri-test";
+  std::filesystem::create_directories(dir / "sub");
+  const auto load = [&](const std::string& json) {
+    const std::vector<unsigned char> bytes(json.begin(), json.end());
+    return assets::loadGltfFromMemory(bytes, "uri.gltf", dir);
+  };
+  // Refused up front as not found (tinygltf's own reader gets as far as a failed allocation).
+  CHECK_THROWS_WITH_AS(load(R"({"asset":{"version":"2.0"},"buffers":[{"uri":"sub","byteLength":4}]})"),
+                       doctest::Contains("uri.gltf: File not found : sub"), assets::AssetError);
+  CHECK_THROWS_WITH_AS(load(R"({"asset":{"version":"2.0"},"buffers":[{"uri":"/dev/zero","byteLength":4}]})"),
+                       doctest::Contains("uri.gltf: File not found : /dev/zero"), assets::AssetError);
+  // An image that cannot be read leaves the image without pixels, which the loader reports.
+  CHECK_THROWS_WITH_AS(load(R"({"asset":{"version":"2.0"},"images":[{"uri":"sub"}]})"), doctest::Contains("image 0 (sub)"),
+                       assets::AssetError);
+  std::filesystem::remove_all(dir);
 }

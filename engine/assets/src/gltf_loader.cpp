@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -18,6 +19,40 @@
 namespace armtracker::assets {
 
 namespace {
+
+// tinygltf's file access for external buffers and images, narrowed: regular files only (a URI
+// that names a directory or a device such as /dev/zero is refused, not read: a directory
+// "reads" as a file of 2^63 bytes), at most 1 GiB, paths as they are (no ~ expansion), and
+// never a write. Found by fuzz_gltf: an image URI that resolved to the base directory.
+constexpr std::uintmax_t kMaxExternalFileBytes = std::uintmax_t{1} << 30;
+
+bool regularFileExists(const std::string& path, void*) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(path, ec);
+}
+
+std::string pathAsWritten(const std::string& path, void*) { return path; }
+
+bool readRegularFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+  const auto fail = [&](const std::string& why) {
+    if (err) *err += path + ": " + why + "\n";
+    return false;
+  };
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return fail("not a regular file");
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec) return fail(ec.message());
+  if (size > kMaxExternalFileBytes) return fail("larger than 1 GiB");
+  std::ifstream in(path, std::ios::binary);
+  out->resize(static_cast<std::size_t>(size));
+  if (!in.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(size))) return fail("cannot be read");
+  return true;
+}
+
+bool refuseWrite(std::string* err, const std::string& path, const std::vector<unsigned char>&, void*) {
+  if (err) *err += path + ": the loader writes no files\n";
+  return false;
+}
 
 std::vector<unsigned char> readBytes(const std::filesystem::path& path, const std::string& file) {
   std::ifstream in(path, std::ios::binary);
@@ -209,6 +244,7 @@ Model loadGltfFromMemory(std::span<const unsigned char> bytes, const std::string
                          const std::filesystem::path& base_dir, LoadReport* report) {
   std::vector<std::string> warnings;
   tinygltf::TinyGLTF loader;
+  loader.SetFsCallbacks({&regularFileExists, &pathAsWritten, &readRegularFile, &refuseWrite, nullptr});
   tinygltf::Model gltf;
   std::string error;
   std::string warning;
