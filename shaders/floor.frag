@@ -10,6 +10,7 @@ flat in vec3 v_shadowed_color;
 flat in vec3 v_line_color;
 uniform vec3 u_camera_world;
 uniform sampler2DShadow u_shadow_map;
+uniform bool u_receive_shadow;  // false for the cached background (renderer.cpp), drawn unshadowed
 out vec4 o_color;
 
 // Coverage of grid lines one pixel wide, spacing in metres, w = fwidth of the coordinate.
@@ -24,7 +25,7 @@ void main() {
   // One hardware-filtered comparison (GL_LINEAR: a 2x2 bilinear PCF), and only inside the
   // light's box.
   float lit = 1.0;
-  if (all(greaterThan(p.xy, vec2(0.0))) && all(lessThan(p.xy, vec2(1.0)))) lit = texture(u_shadow_map, vec3(p.xy, p.z - 0.001));
+  if (u_receive_shadow && all(greaterThan(p.xy, vec2(0.0))) && all(lessThan(p.xy, vec2(1.0)))) lit = texture(u_shadow_map, vec3(p.xy, p.z - 0.001));
   vec3 color = mix(v_shadowed_color, v_lit_color, lit);
   float distance_m = length(v_world_position.xz - u_camera_world.xz);
   float fade = 1.0 - smoothstep(3.0, 9.0, distance_m);

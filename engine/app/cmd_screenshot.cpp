@@ -102,8 +102,7 @@ int runScreenshot(const std::vector<std::string>& words) {
   const view::ArmView arm_view(options.model_file, params.geometry, options.rig);
   gfx::RenderTarget target(options.width, options.height, 4);
   const auto camera = cameraFor(arm_view, options.camera, params.geometry.side == ArmSide::kRight);
-  target.bind();
-  renderer.draw(arm_view.scene(now, history, camera, options.scene), target.width(), target.height());
+  renderer.draw(arm_view.scene(now, history, camera, options.scene), target);
   if (args.has("--panels")) drawPanelsOnce(target, params);
   target.resolve();
   gfx::writePng(out, target.readPixels());

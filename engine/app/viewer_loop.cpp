@@ -113,10 +113,9 @@ FrameStats runViewerHeadless(ui::ViewerSession& session, const ArmTrackingParams
     // input: none headless. newest tracker state → pose → scene
     if (elapsed_s >= seconds || !session.connected() || session.pipeline().finished()) break;
     const TrackerSnapshot s = snapshot(session.pipeline(), options.scene.trail_seconds, scratch);
-    target.bind();
     gfx::FrameScene scene = arm_view.scene(s.now, s.history, camera, options.scene);
     if (run.exercise) addExerciseOverlay(run.exercise->overlay(), arm_view.shoulderWorld(), scene);
-    renderer.draw(scene, target.width(), target.height());
+    renderer.draw(scene, target);
     // UI, docked at the right edge (the contact sheet shows it too)
     ui::PanelEdits edits;
     if (layer) {
@@ -207,10 +206,9 @@ FrameStats runViewerWindow(ui::ViewerSession& session, const ArmTrackingParams& 
     }
     const TrackerSnapshot s = session.connected() ? snapshot(session.pipeline(), scene_options.trail_seconds, scratch)
                                                   : TrackerSnapshot{};
-    target->bind();
     gfx::FrameScene scene = arm_view.scene(s.now, s.history, camera, scene_options);
     if (run.exercise) addExerciseOverlay(run.exercise->overlay(), arm_view.shoulderWorld(), scene);
-    renderer.draw(scene, width, height);
+    renderer.draw(scene, *target);
     target->resolve();
     // The resolved sRGB image goes to the window's framebuffer as it is.
     glDisable(GL_FRAMEBUFFER_SRGB);

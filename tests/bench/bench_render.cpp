@@ -1,10 +1,12 @@
 // Render speed, headless (EGL), 1280x720 with 4x MSAA: the default scene (the shipped human,
 // PBR, shadow pass, floor grid, trails, gizmo) against a bare unlit draw of the same skinned
-// mesh into the same target, in the same process, the two interleaved frame by frame; then the age of the newest tracker sample
-// when the frame that shows it is complete, with the simulator streaming through the real
-// pipeline. A plain harness: it prints figures, it asserts nothing.
+// mesh into the same target, in the same process, the two interleaved frame by frame; the
+// default scene again with the camera orbiting every frame (the renderer's cached floor
+// background redrawn each time); then the age of the newest tracker sample when the frame
+// that shows it is complete, with the simulator streaming through the real pipeline. A plain
+// harness: it prints figures, it asserts nothing.
 //
-//   build/tests/bench_render [--frames N] [--model FILE]
+//   build/tests/bench_render [--frames N] [--model FILE] [--samples N]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -60,8 +62,7 @@ void timeFrame(gfx::Renderer& renderer, const gfx::FrameScene& scene, gfx::Rende
                FrameTimes& times) {
   const double cpu_start_ms = processCpuMs();
   const auto start = Clock::now();
-  target.bind();
-  renderer.draw(scene, target.width(), target.height(), mode);
+  renderer.draw(scene, target, mode);
   target.resolve();
   glFinish();
   times.wall_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
@@ -76,14 +77,16 @@ struct Comparison {
   std::vector<double> wall_ratio, cpu_ratio;
 };
 
-Comparison compareModes(gfx::Renderer& renderer, const view::ArmView& arm_view, gfx::RenderTarget& target, int frames) {
-  const auto camera = arm_view.defaultCamera();
+Comparison compareModes(gfx::Renderer& renderer, const view::ArmView& arm_view, gfx::RenderTarget& target, int frames,
+                        bool orbit) {
+  auto camera = arm_view.defaultCamera();
   std::vector<view::ArmPoseSample> history;
   Comparison c;
   FrameTimes warm_up;
   for (int f = -5; f < frames; ++f) {  // 5 warm-up frames
     history.push_back(poseAt(f + 5));
     if (history.size() > 240) history.erase(history.begin());
+    if (orbit) camera.orbit(0.01f, 0.0f);
     const gfx::FrameScene scene = arm_view.scene(history.back(), history, camera);
     timeFrame(renderer, scene, target, gfx::ShadingMode::kFull, f < 0 ? warm_up : c.full);
     timeFrame(renderer, scene, target, gfx::ShadingMode::kUnlitBaseline, f < 0 ? warm_up : c.bare);
@@ -99,23 +102,29 @@ Comparison compareModes(gfx::Renderer& renderer, const view::ArmView& arm_view, 
 
 int main(int argc, char** argv) {
   int frames = 60;
+  int samples = 4;
   std::string model = view::defaultModelPath().string();
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--frames")) frames = std::max(1, std::atoi(argv[i + 1]));
     if (!std::strcmp(argv[i], "--model")) model = argv[i + 1];
+    if (!std::strcmp(argv[i], "--samples")) samples = std::max(1, std::atoi(argv[i + 1]));
   }
   gfx::HeadlessContext context;
   gfx::Renderer renderer;
   const view::ArmView arm_view(model, ArmGeometry{});
-  gfx::RenderTarget target(1280, 720, 4);
+  gfx::RenderTarget target(1280, 720, samples);
   std::printf("bench_render: %s; %s\nmodel %s: %zu triangles; 1280x720, 4x MSAA, %d frames each\n", context.platform().c_str(),
               context.renderer().c_str(), model.c_str(), arm_view.triangleCount(), frames);
 
-  const Comparison c = compareModes(renderer, arm_view, target, frames);
+  const Comparison c = compareModes(renderer, arm_view, target, frames, false);
+  const Comparison orbiting = compareModes(renderer, arm_view, target, frames, true);
   const double full_ms = percentile(c.full.wall_ms, 0.5), bare_ms = percentile(c.bare.wall_ms, 0.5);
   std::printf("%-44s %9s %9s %8s %12s\n", "", "median ms", "p99 ms", "fps", "CPU ms/frame");
   std::printf("%-44s %9.2f %9.2f %8.1f %12.2f\n", "default scene (PBR, shadows, floor, trails)", full_ms,
               percentile(c.full.wall_ms, 0.99), 1000.0 / full_ms, percentile(c.full.cpu_ms, 0.5));
+  const double orbit_ms = percentile(orbiting.full.wall_ms, 0.5);
+  std::printf("%-44s %9.2f %9.2f %8.1f %12.2f\n", "  ... camera orbiting (background redrawn)", orbit_ms,
+              percentile(orbiting.full.wall_ms, 0.99), 1000.0 / orbit_ms, percentile(orbiting.full.cpu_ms, 0.5));
   std::printf("%-44s %9.2f %9.2f %8.1f %12.2f\n", "baseline: bare unlit draw of the same mesh", bare_ms,
               percentile(c.bare.wall_ms, 0.99), 1000.0 / bare_ms, percentile(c.bare.cpu_ms, 0.5));
   std::printf("ratio default / baseline, median of per-frame pairs: %.2f wall, %.2f CPU (aim <= 2)\n",
@@ -138,9 +147,7 @@ int main(int argc, char** argv) {
     pipeline.historySeconds(history_states, 4.0);
     std::vector<view::ArmPoseSample> history;
     for (const auto& h : history_states) history.push_back({h.t_s, h.q_G_from_upperarm, h.elbow_rad});
-    target.bind();
-    renderer.draw(arm_view.scene({state.t_s, state.q_G_from_upperarm, state.elbow_rad}, history, camera), target.width(),
-                  target.height());
+    renderer.draw(arm_view.scene({state.t_s, state.q_G_from_upperarm, state.elbow_rad}, history, camera), target);
     target.resolve();
     glFlush();  // submitted
     const auto submitted = Clock::now();

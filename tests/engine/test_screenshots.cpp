@@ -40,8 +40,7 @@ struct Scene {
     view::ArmViewOptions options;
     options.trails = overlays;
     options.sensor_gizmo = overlays;
-    target.bind();
-    renderer.draw(arm_view.scene(pose, {}, camera, options), width, height);
+    renderer.draw(arm_view.scene(pose, {}, camera, options), target);
     target.resolve();
     return {target.readPixels(), camera.clipFromWorld(static_cast<float>(width) / static_cast<float>(height))};
   }

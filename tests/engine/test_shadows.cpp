@@ -1,8 +1,11 @@
-// The shadow map's box (Renderer::lightClipFromWorld) is fitted to what casts shadows: a
+// The shadow map's box (Renderer::keyLight) is fitted to what casts shadows: a
 // rigid mesh whose node sits at its foot must still shadow the floor with all of its height.
+// The floor's unshadowed part is a cached background: it must follow every change of camera,
+// lights and target, frame for frame the same as a renderer drawing it afresh.
 #include <doctest/doctest.h>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "armtracker/assets/model.hpp"
 #include "armtracker/gfx/gpu_model.hpp"
@@ -73,8 +76,7 @@ TEST_CASE("a rigid mesh shadows the floor with all its height, not only near its
   scene.camera.distance_m = 4.5f;
   const int width = 320, height = 240;
   gfx::RenderTarget target(width, height, 4);
-  target.bind();
-  renderer.draw(scene, width, height);
+  renderer.draw(scene, target);
   target.resolve();
   const gfx::Image8 image = target.readPixels();
   const glm::mat4 clip_from_world = scene.camera.clipFromWorld(static_cast<float>(width) / static_cast<float>(height));
@@ -91,4 +93,49 @@ TEST_CASE("a rigid mesh shadows the floor with all its height, not only near its
   const float in_shadow = meanLuminance(image, project(shadow), 2), beside = meanLuminance(image, project(lit), 2);
   MESSAGE("floor luminance in the pillar's far shadow " << in_shadow << ", beside it " << beside << " (of 255)");
   CHECK(in_shadow < 0.7f * beside);
+}
+
+TEST_CASE("the cached floor background follows camera, lights and target: the same frames as a fresh renderer") {
+  test::GlFixture gl;
+  const assets::Model model = pillarModel();
+  const gfx::GpuModel gpu(model);
+  gfx::FrameScene scene;
+  scene.model = &model;
+  scene.gpu_model = &gpu;
+  scene.node_globals = {glm::mat4(1.0f)};
+  scene.camera.target_world = {-0.3f, 0.4f, -0.4f};
+  scene.camera.pitch_rad = 0.6f;
+  scene.camera.distance_m = 4.5f;
+  gfx::Renderer cached;
+  const auto frame = [&](gfx::Renderer& renderer, const gfx::RenderTarget& target) {
+    renderer.draw(scene, target);
+    target.resolve();
+    return target.readPixels().rgba;
+  };
+  gfx::RenderTarget small(160, 120, 4), large(200, 150, 4);
+  std::vector<std::uint8_t> previous;
+  const auto check = [&](const char* change, const gfx::RenderTarget& target) {
+    INFO(change);
+    const auto image = frame(cached, target);
+    gfx::Renderer fresh;
+    CHECK(image == frame(fresh, target));
+    CHECK(image != previous);  // the change is visible, so a stale background would show
+    previous = image;
+  };
+  check("first frame", small);
+  scene.camera.yaw_rad += 0.3f;
+  check("camera orbits", small);
+  scene.camera.target_world.x += 0.2f;
+  check("camera pans", small);
+  scene.lights.key_direction = glm::normalize(glm::vec3(-0.4f, 0.8f, 0.45f));
+  check("key light moves", small);
+  scene.lights.background = {0.2f, 0.05f, 0.05f};
+  check("background colour", small);
+  check("another target size", large);
+  scene.node_globals = {glm::translate(glm::mat4(1.0f), glm::vec3(0.4f, 0.0f, 0.0f))};
+  check("only the caster moves: its shadow moves with it", large);
+  scene.camera.pitch_rad = -0.3f;  // below the floor: drawn last, depth-tested, no cache
+  check("camera below the floor", large);
+  scene.camera.pitch_rad = 0.6f;
+  check("and back above", large);
 }

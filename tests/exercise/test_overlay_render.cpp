@@ -36,8 +36,7 @@ TEST_CASE("overlay: markers and the exercise path are rendered where they are") 
   scene.camera.distance_m = 1.0f;
   const int w = 200, h = 150;
   gfx::RenderTarget target(w, h, 1);
-  target.bind();
-  renderer.draw(scene, w, h);
+  renderer.draw(scene, target);
   target.resolve();
   const gfx::Image8 image = target.readPixels();
   // The camera looks at the marker: its centre and a point 0.6 radii away are red.

@@ -32,6 +32,7 @@ RenderTarget::RenderTarget(int width, int height, int samples) : width_(width), 
   glBindRenderbuffer(GL_RENDERBUFFER, msaa_color_);
   glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_SRGB8_ALPHA8, width, height);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_);
+  glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &samples_);
   glGenRenderbuffers(1, &msaa_depth_);
   glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
   glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);

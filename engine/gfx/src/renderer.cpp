@@ -2,17 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "armtracker/gfx/shader_interface.hpp"
+#include "armtracker/gfx/shadow_footprint.hpp"
 
 namespace armtracker::gfx {
 namespace {
 
 namespace si = shader_interface;
+
+constexpr float kFloorHalfSide_m = 6.0f;
 
 struct RibbonVertex {
   float position[3];
@@ -62,7 +66,6 @@ Renderer::Renderer(std::filesystem::path shader_dir) : shader_dir_(std::move(sha
   glBindVertexArray(floor_vao_);
   glGenBuffers(1, &floor_vbo_);
   glBindBuffer(GL_ARRAY_BUFFER, floor_vbo_);
-  glBufferData(GL_ARRAY_BUFFER, 6 * 3 * sizeof(float), nullptr, GL_DYNAMIC_DRAW);
   glEnableVertexAttribArray(si::kPosition);
   glVertexAttribPointer(si::kPosition, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
 
@@ -85,6 +88,8 @@ Renderer::~Renderer() {
   glDeleteTextures(1, &shadow_depth_);
   glDeleteVertexArrays(1, &floor_vao_);
   glDeleteBuffers(1, &floor_vbo_);
+  glDeleteFramebuffers(1, &background_fbo_);
+  glDeleteRenderbuffers(1, &background_color_);
   glDeleteVertexArrays(1, &ribbon_vao_);
   glDeleteBuffers(1, &ribbon_vbo_);
 }
@@ -107,13 +112,14 @@ std::string Renderer::reloadIfChanged() {
   shader_time_ = newest;
   try {
     programs_ = loadPrograms();
+    background_key_.reset();  // the floor's shader may be the one that changed
   } catch (const GfxError& e) {
     return e.what();
   }
   return {};
 }
 
-glm::mat4 Renderer::lightClipFromWorld(const FrameScene& scene) const {
+Renderer::KeyLight Renderer::keyLight(const FrameScene& scene) const {
   // An orthographic box looking down the key light, fitted across the light to what casts
   // shadows, so the map's texels are spent on it: every node origin (a skinned figure's
   // joints) with a margin for the flesh around them (a hand reaches ~0.2 m past its joint),
@@ -123,15 +129,17 @@ glm::mat4 Renderer::lightClipFromWorld(const FrameScene& scene) const {
   const glm::vec3 eye = centre + scene.lights.key_direction * 4.0f;
   const glm::vec3 up = std::abs(scene.lights.key_direction.y) > 0.95f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
   const glm::mat4 light_from_world = glm::lookAt(eye, centre, up);
-  glm::vec2 lo(-1.6f), hi(1.6f);
-  if (!scene.node_globals.empty()) {
+  KeyLight light;
+  light.world_from_view = glm::inverse(light_from_world);
+  if (scene.node_globals.empty()) {
+    light.casters_view_xy = {{-1.6f, -1.6f}, {1.6f, -1.6f}, {1.6f, 1.6f}, {-1.6f, 1.6f}};
+  } else {
     constexpr float kMargin_m = 0.3f;
-    lo = glm::vec2(std::numeric_limits<float>::max());
-    hi = -lo;
     const auto add = [&](const glm::mat4& light_from_local, const glm::vec3& point) {
       const glm::vec2 p(light_from_local * glm::vec4(point, 1.0f));
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
+      for (const glm::vec2 corner : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
+        light.casters_view_xy.push_back(p + kMargin_m * corner);
+      }
     };
     const glm::mat4 light_from_model = light_from_world * scene.world_from_model;
     for (const glm::mat4& node : scene.node_globals) add(light_from_model * node, glm::vec3(0.0f));
@@ -148,10 +156,14 @@ glm::mat4 Renderer::lightClipFromWorld(const FrameScene& scene) const {
         }
       }
     }
-    lo -= kMargin_m;
-    hi += kMargin_m;
   }
-  return glm::ortho(lo.x, hi.x, lo.y, hi.y, 0.5f, 8.0f) * light_from_world;
+  glm::vec2 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+  for (const glm::vec2& p : light.casters_view_xy) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  light.clip_from_world = glm::ortho(lo.x, hi.x, lo.y, hi.y, 0.5f, 8.0f) * light_from_world;
+  return light;
 }
 
 void Renderer::drawModel(const FrameScene& scene, const ShaderProgram& program, const glm::mat4& clip_from_world,
@@ -296,17 +308,34 @@ void Renderer::drawRibbons(const FrameScene& scene, const glm::mat4& clip_from_w
   glBindVertexArray(0);
 }
 
-// A square of floor centred under the camera target, lit and shadowed by the key light.
-void Renderer::drawFloor(const FrameScene& scene, const glm::mat4& clip_from_world, const glm::mat4& light_clip_from_world,
-                         bool depth_tested) {
-  const float half_m = 6.0f;
+bool Renderer::BackgroundKey::operator==(const BackgroundKey& o) const {
+  const auto same = [](const auto& a, const auto& b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  const SceneLights &l = lights, &m = o.lights;
+  return width == o.width && height == o.height && samples == o.samples && same(clip_from_world, o.clip_from_world) &&
+         same(eye, o.eye) && same(target, o.target) && same(floor_height_m, o.floor_height_m) &&
+         same(l.key_direction, m.key_direction) && same(l.key_color, m.key_color) && same(l.sky_color, m.sky_color) &&
+         same(l.background, m.background) && same(l.exposure, m.exposure);
+}
+
+// A square of floor centred under the camera target, lit by the key light: all of it, or
+// (FloorPass::kShadowFootprint) only the part the shadow map covers, with its shadow.
+void Renderer::drawFloor(const FrameScene& scene, const glm::mat4& clip_from_world, const KeyLight& light, FloorPass pass) {
   const glm::vec3 c(scene.camera.target_world.x, scene.floor_height_m, scene.camera.target_world.z);
-  const float quad[18] = {c.x - half_m, c.y, c.z - half_m, c.x - half_m, c.y, c.z + half_m, c.x + half_m, c.y, c.z + half_m,
-                          c.x - half_m, c.y, c.z - half_m, c.x + half_m, c.y, c.z + half_m, c.x + half_m, c.y, c.z - half_m};
+  const glm::vec2 lo(c.x - kFloorHalfSide_m, c.z - kFloorHalfSide_m), hi(c.x + kFloorHalfSide_m, c.z + kFloorHalfSide_m);
+  const std::vector<glm::vec3> polygon =
+      pass == FloorPass::kShadowFootprint
+          ? shadowFootprintOnFloor(light.world_from_view, light.casters_view_xy, scene.floor_height_m, lo, hi)
+          : std::vector<glm::vec3>{{lo.x, c.y, lo.y}, {lo.x, c.y, hi.y}, {hi.x, c.y, hi.y}, {hi.x, c.y, lo.y}};
+  if (polygon.size() < 3) return;
+  std::vector<glm::vec3> fan;  // (n - 2) triangles
+  for (std::size_t i = 2; i < polygon.size(); ++i) {
+    fan.insert(fan.end(), {polygon[0], polygon[i - 1], polygon[i]});
+  }
   const ShaderProgram& floor = programs_.floor;
   floor.use();
   setMat4(floor, "u_clip_from_world", clip_from_world);
-  setMat4(floor, "u_light_clip_from_world", light_clip_from_world);
+  setMat4(floor, "u_light_clip_from_world", light.clip_from_world);
+  glUniform1i(floor.uniform("u_receive_shadow"), pass == FloorPass::kBackground ? 0 : 1);
   setVec3(floor, "u_floor_color", {0.13f, 0.135f, 0.14f});
   setVec3(floor, "u_line_color", {0.17f, 0.18f, 0.2f});
   setVec3(floor, "u_camera_world", scene.camera.position());
@@ -317,29 +346,76 @@ void Renderer::drawFloor(const FrameScene& scene, const glm::mat4& clip_from_wor
   glUniform1i(floor.uniform("u_shadow_map"), si::kShadowUnit);
   glBindVertexArray(floor_vao_);
   glBindBuffer(GL_ARRAY_BUFFER, floor_vbo_);
-  glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof quad, quad);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(fan.size() * sizeof(glm::vec3)), fan.data(), GL_STREAM_DRAW);
   glDisable(GL_CULL_FACE);
-  if (!depth_tested) {
+  if (pass != FloorPass::kDepthTested) {
     glDisable(GL_DEPTH_TEST);
     glDepthMask(GL_FALSE);
   }
-  glDrawArrays(GL_TRIANGLES, 0, 6);
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(fan.size()));
   glDepthMask(GL_TRUE);
   glEnable(GL_DEPTH_TEST);
   glBindVertexArray(0);
 }
 
-void Renderer::draw(const FrameScene& scene, int width, int height, ShadingMode mode) {
-  const float aspect = static_cast<float>(width) / static_cast<float>(std::max(height, 1));
+// The clear colour and the floor without its shadow change only with the camera, the lights
+// or the target, so they are drawn once into a buffer of the target's own kind and copied in
+// each frame: a same-format multisampled blit is a memory copy, where shading the floor is a
+// screen's worth of fragments (on llvmpipe, about a fifth of the frame).
+void Renderer::drawBackground(const FrameScene& scene, const RenderTarget& target, const glm::mat4& clip_from_world,
+                              const KeyLight& light) {
+  const BackgroundKey key{target.width(), target.height(),    target.samples(), clip_from_world, scene.camera.position(),
+                          scene.camera.target_world, scene.floor_height_m, scene.lights};
+  if (!background_key_ || !(*background_key_ == key)) {
+    if (!background_key_ || background_key_->width != key.width || background_key_->height != key.height ||
+        background_key_->samples != key.samples) {
+      glDeleteFramebuffers(1, &background_fbo_);
+      glDeleteRenderbuffers(1, &background_color_);
+      glGenRenderbuffers(1, &background_color_);
+      glBindRenderbuffer(GL_RENDERBUFFER, background_color_);
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, target.samples(), GL_SRGB8_ALPHA8, target.width(), target.height());
+      glGenFramebuffers(1, &background_fbo_);
+      glBindFramebuffer(GL_FRAMEBUFFER, background_fbo_);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, background_color_);
+      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) throw GfxError("background framebuffer incomplete");
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, background_fbo_);
+    const glm::vec3& bg = scene.lights.background;
+    glClearColor(bg.r, bg.g, bg.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    drawFloor(scene, clip_from_world, light, FloorPass::kBackground);
+    background_key_ = key;
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, background_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.multisampledFramebuffer());
+  glBlitFramebuffer(0, 0, target.width(), target.height(), 0, 0, target.width(), target.height(), GL_COLOR_BUFFER_BIT,
+                    GL_NEAREST);
+  target.bind();
+  glClear(GL_DEPTH_BUFFER_BIT);
+}
+
+void Renderer::draw(const FrameScene& scene, const RenderTarget& target, ShadingMode mode) {
+  const float aspect = static_cast<float>(target.width()) / static_cast<float>(target.height());
   const glm::mat4 clip_from_world = scene.camera.clipFromWorld(aspect);
-  const glm::mat4 light_clip_from_world = lightClipFromWorld(scene);
+  const KeyLight light = keyLight(scene);
+  const glm::mat4& light_clip_from_world = light.clip_from_world;
+  target.bind();
   glEnable(GL_DEPTH_TEST);
   glEnable(GL_FRAMEBUFFER_SRGB);
   glEnable(GL_MULTISAMPLE);
   if (mode == ShadingMode::kFull) drawShadowMap(scene, light_clip_from_world);
   const glm::vec3& bg = scene.lights.background;
-  glClearColor(bg.r, bg.g, bg.b, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const glm::vec3 eye = scene.camera.position();
+  // Seen from above, the floor can hide nothing (the figure stands on it): it is background,
+  // drawn with neither depth test nor depth write, and the figure paints over it. From below,
+  // it is drawn last and depth-tested, and hides the figure as a real floor would.
+  const bool below_floor = eye.y < scene.floor_height_m;
+  if (mode == ShadingMode::kFull && !below_floor) {
+    drawBackground(scene, target, clip_from_world, light);
+  } else {
+    glClearColor(bg.r, bg.g, bg.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
 
   if (mode == ShadingMode::kUnlitBaseline) {
     programs_.unlit.use();
@@ -348,16 +424,9 @@ void Renderer::draw(const FrameScene& scene, int width, int height, ShadingMode 
     return;
   }
   const auto& lights = scene.lights;
-  const glm::vec3 eye = scene.camera.position();
   glActiveTexture(GL_TEXTURE0 + si::kShadowUnit);
   glBindTexture(GL_TEXTURE_2D, shadow_depth_);
-
-  // The floor first, with neither depth test nor depth write: seen from above it can hide
-  // nothing (the figure stands on it), so the figure simply paints over it. On a software
-  // rasteriser that saves a screen's worth of per-sample depth reads and writes. From below,
-  // it is drawn last and depth-tested, and hides the figure as a real floor would.
-  const bool below_floor = eye.y < scene.floor_height_m;
-  if (!below_floor) drawFloor(scene, clip_from_world, light_clip_from_world, false);
+  if (!below_floor) drawFloor(scene, clip_from_world, light, FloorPass::kShadowFootprint);
 
   // The figure, depth-tested against itself only.
   const ShaderProgram& mesh = programs_.mesh;
@@ -375,7 +444,7 @@ void Renderer::draw(const FrameScene& scene, int width, int height, ShadingMode 
   glUniform1i(mesh.uniform("u_metallic_roughness_texture"), si::kMetallicRoughnessUnit);
   glUniform1i(mesh.uniform("u_shadow_map"), si::kShadowUnit);
   drawModel(scene, mesh, clip_from_world, false);
-  if (below_floor) drawFloor(scene, clip_from_world, light_clip_from_world, true);
+  if (below_floor) drawFloor(scene, clip_from_world, light, FloorPass::kDepthTested);
 
   drawRibbons(scene, clip_from_world);
 }

@@ -1,9 +1,12 @@
 #include "armtracker/model/human_model.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
 #include "armtracker/model/body_shape.hpp"
+#include "armtracker/model/mesh_decimation.hpp"
 #include "armtracker/model/skeleton.hpp"
 #include "armtracker/model/skin_weights.hpp"
 #include "armtracker/model/surface_split.hpp"
@@ -41,6 +44,46 @@ constexpr double kTrackedBorder = 0.8;
 bool isTrackedArm(int joint) {
   return joint == static_cast<int>(Joint::kRightUpperArm) || joint == static_cast<int>(Joint::kRightLowerArm) ||
          joint == static_cast<int>(Joint::kRightHand);
+}
+
+// Fewer triangles where the surface is flat or bends one way only (mesh_decimation.hpp), within
+// 2 mm of the polygonised surface on a 1.75 m figure: two-thirds of a pixel when the figure
+// fills a 720-pixel view, and the shading, from the surface's own normals, does not change.
+// Skinning sets the rest: where a joint that bends far blends its bones (a wide falloff,
+// below), vertices with no weight above kRigidWeight stay, and no edge may join vertices whose
+// weights differ by more than kMaxWeightStep (L1) — a long edge across a blend folds in the
+// bend. Tighter than the deformation tests need (tests/model/test_deformation.cpp): with a
+// lock at 0.98 the elbow keeps 0.360 of its volume against the test's 0.36.
+constexpr double kSimplifyErrorPerHeight = 0.002 / 1.75;
+constexpr double kSimplifyEdgePerHeight = 0.06 / 1.75;
+constexpr float kRigidWeight = 0.995f;
+constexpr float kMaxWeightStep = 0.5f;
+
+TriangleMesh simplified(const TriangleMesh& surface, const BodyShape& shape, const std::vector<double>& falloff_m,
+                        double height_m) {
+  std::vector<std::array<float, kJointCount>> weights(surface.positions_m.size());
+  std::vector<bool> locked(weights.size());
+  const double narrowest_m = *std::min_element(falloff_m.begin(), falloff_m.end());
+  for (std::size_t v = 0; v < weights.size(); ++v) {
+    const VertexInfluences inf = skinInfluences(shape.jointDistances(surface.positions_m[v]), falloff_m);
+    weights[v].fill(0.0f);
+    bool wide_blend = false;
+    for (int s = 0; s < 4; ++s) {
+      weights[v][inf.joint[s]] += inf.weight[s];
+      wide_blend = wide_blend || (inf.weight[s] > 0.0f && falloff_m[inf.joint[s]] > narrowest_m);
+    }
+    locked[v] = wide_blend && inf.weight[0] < kRigidWeight;
+  }
+  DecimationParams params;
+  params.max_error_m = kSimplifyErrorPerHeight * height_m;
+  params.max_edge_m = kSimplifyEdgePerHeight * height_m;
+  params.may_remove = [&](std::uint32_t v) { return !locked[v]; };
+  params.may_join = [&](std::uint32_t a, std::uint32_t b) {
+    float step = 0.0f;
+    for (int j = 0; j < kJointCount; ++j) step += std::abs(weights[a][j] - weights[b][j]);
+    return step <= kMaxWeightStep;
+  };
+  return decimate(surface, params);
 }
 
 std::string shortest(double value) {
@@ -82,9 +125,11 @@ assets::Model makeHumanModel(const HumanParams& params) {
   const BodyProportions body = resolveProportions(params);
   const Skeleton skeleton = buildSkeleton(body);
   const BodyShape shape = buildBodyShape(body, skeleton);
-  const TriangleMesh surface =
+  const std::vector<double> falloff_m = weightFalloffs(body);
+  const TriangleMesh surface = simplified(
       polygonise([&](const glm::dvec3& p) { return shape.field(p); }, gridFor(shape, kGridStepPerHeight * body.height_m),
-                 kNewtonSteps);
+                 kNewtonSteps),
+      shape, falloff_m, body.height_m);
 
   assets::Model model;
   model.name = "armtracker human";
@@ -122,7 +167,6 @@ assets::Model makeHumanModel(const HumanParams& params) {
   const std::size_t vertex_count = surface.positions_m.size();
   std::vector<VertexInfluences> influences(vertex_count);
   std::vector<double> tracked_weight(vertex_count, 0.0);
-  const std::vector<double> falloff_m = weightFalloffs(body);
   for (std::size_t v = 0; v < vertex_count; ++v) {
     influences[v] = skinInfluences(shape.jointDistances(surface.positions_m[v]), falloff_m);
     for (int s = 0; s < 4; ++s) {

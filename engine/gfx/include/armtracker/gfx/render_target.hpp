@@ -25,6 +25,8 @@ class RenderTarget {
 
   int width() const { return width_; }
   int height() const { return height_; }
+  int samples() const { return samples_; }  // as the driver made them: it may round up
+  GLuint multisampledFramebuffer() const { return msaa_fbo_; }
   void bind() const;          // draw into the multisampled buffers
   void resolve() const;       // MSAA -> the single-sample sRGB buffer
   // Into another framebuffer (0 = a window's default framebuffer).
@@ -33,6 +35,7 @@ class RenderTarget {
 
  private:
   int width_, height_;
+  int samples_ = 0;
   GLuint msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;
   GLuint resolve_fbo_ = 0, resolve_color_ = 0;
 };

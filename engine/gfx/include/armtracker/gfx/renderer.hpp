@@ -11,6 +11,7 @@
 #include "armtracker/assets/model.hpp"
 #include "armtracker/gfx/camera.hpp"
 #include "armtracker/gfx/gpu_model.hpp"
+#include "armtracker/gfx/render_target.hpp"
 #include "armtracker/gfx/shader_program.hpp"
 
 namespace armtracker::gfx {
@@ -68,8 +69,8 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Draws into the bound framebuffer with the given viewport size.
-  void draw(const FrameScene& scene, int width, int height, ShadingMode mode = ShadingMode::kFull);
+  // Binds the target and draws into its multisampled buffers (resolve() is the caller's).
+  void draw(const FrameScene& scene, const RenderTarget& target, ShadingMode mode = ShadingMode::kFull);
   // Re-reads the shaders if a file changed; on an error keeps the old programs and returns
   // the message (the window shows it), else an empty string.
   std::string reloadIfChanged();
@@ -82,17 +83,42 @@ class Renderer {
   void drawModel(const FrameScene& scene, const ShaderProgram& program, const glm::mat4& clip_from_world, bool depth_only);
   void drawShadowMap(const FrameScene& scene, const glm::mat4& light_clip_from_world);
   void drawRibbons(const FrameScene& scene, const glm::mat4& clip_from_world);
-  void drawFloor(const FrameScene& scene, const glm::mat4& clip_from_world, const glm::mat4& light_clip_from_world,
-                 bool depth_tested);
-  glm::mat4 lightClipFromWorld(const FrameScene& scene) const;
+  // The whole floor unshadowed (the cached background), only where the light's box meets it
+  // with its shadow (over that background), or the whole of it shadowed and depth-tested
+  // (seen from below, where it hides the figure).
+  enum class FloorPass { kBackground, kShadowFootprint, kDepthTested };
+  // The key light's shadow map: its box, and the casters it was fitted to (each point with
+  // its flesh margin, x and y in the light's view) for the floor's shadow footprint.
+  struct KeyLight {
+    glm::mat4 clip_from_world{1.0f};
+    glm::mat4 world_from_view{1.0f};
+    std::vector<glm::vec2> casters_view_xy;
+  };
+  KeyLight keyLight(const FrameScene& scene) const;
+  void drawFloor(const FrameScene& scene, const glm::mat4& clip_from_world, const KeyLight& light, FloorPass pass);
+  void drawBackground(const FrameScene& scene, const RenderTarget& target, const glm::mat4& clip_from_world,
+                      const KeyLight& light);
+
+  // What the cached background (clear colour + unshadowed floor) was drawn for: any change
+  // redraws it. Compared bit for bit; a still camera gives the very same floats.
+  struct BackgroundKey {
+    int width = 0, height = 0, samples = 0;
+    glm::mat4 clip_from_world{0.0f};
+    glm::vec3 eye{0.0f}, target{0.0f};
+    float floor_height_m = 0.0f;
+    SceneLights lights;
+    bool operator==(const BackgroundKey&) const;
+  };
 
   std::filesystem::path shader_dir_;
   Programs programs_;
   std::filesystem::file_time_type shader_time_;
   GLuint joints_ubo_ = 0;
   GLuint shadow_fbo_ = 0, shadow_depth_ = 0;
-  int shadow_size_ = 512;  // 4 mm texels over a standing figure (lightClipFromWorld): cheap on llvmpipe
+  int shadow_size_ = 512;  // 4 mm texels over a standing figure (keyLight): cheap on llvmpipe
   GLuint floor_vao_ = 0, floor_vbo_ = 0;
+  GLuint background_fbo_ = 0, background_color_ = 0;  // multisampled, as the target's colour
+  std::optional<BackgroundKey> background_key_;
   GLuint ribbon_vao_ = 0, ribbon_vbo_ = 0;
 };
 

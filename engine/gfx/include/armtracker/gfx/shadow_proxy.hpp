@@ -22,7 +22,7 @@ std::vector<std::uint32_t> shadowProxyIndices(std::span<const glm::vec3> positio
                                               float cell_m);
 
 // The cell for a mesh: its bounding box's diagonal over 100 (1.9 cm for a 1.75 m figure, a
-// little over our human's 1.3 cm polygonisation step).
+// little over our human's 1.3 cm polygonisation step, finer than its simplified triangles).
 float shadowProxyCell_m(std::span<const glm::vec3> positions);
 
 }  // namespace armtracker::gfx

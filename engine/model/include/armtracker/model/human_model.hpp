@@ -19,8 +19,9 @@
 namespace armtracker::model {
 
 // Polygonisation step as a fraction of height: 1/135 (13 mm at 1.75 m) resolves the hand's
-// 2.1 cm thickness with two cells and keeps every build and arm length within 24-35k
-// triangles (the same at any height: every length scales with H).
+// 2.1 cm thickness with two cells: 24-35k triangles for every build and arm length (the same
+// at any height: every length scales with H), which simplification (human_model.cpp) then
+// brings down by about a third.
 inline constexpr double kGridStepPerHeight = 1.0 / 135.0;
 
 // Throws std::invalid_argument (from HumanParams::validate) for bad params.
