@@ -103,8 +103,12 @@ int runScreenshot(const std::vector<std::string>& words) {
   gfx::RenderTarget target(options.width, options.height, 4);
   const auto camera = cameraFor(arm_view, options.camera, params.geometry.side == ArmSide::kRight);
   renderer.draw(arm_view.scene(now, history, camera, options.scene), target);
-  if (args.has("--panels")) drawPanelsOnce(target, params);
-  target.resolve();
+  if (args.has("--panels")) {
+    drawPanelsOnce(target, params);
+    target.resolve();  // the panels too
+  } else {
+    renderer.resolve(target);
+  }
   gfx::writePng(out, target.readPixels());
   std::fprintf(stderr, "screenshot %dx%d (%s; %s) -> %s\n", options.width, options.height, context.platform().c_str(),
                context.renderer().c_str(), out.c_str());

@@ -131,7 +131,7 @@ FrameStats runViewerHeadless(ui::ViewerSession& session, const ArmTrackingParams
     stats.add(std::chrono::duration<double, std::milli>(Clock::now() - frame_start).count(), age_ms);
     // Capture frame k at (k + 1) / N of the run.
     if (captured < run.sheet_frames && elapsed_s >= seconds * (captured + 1) / (run.sheet_frames + 1)) {
-      target.resolve();
+      if (layer) target.resolve(); else renderer.resolve(target);  // the panels are drawn into the target
       sheet.push_back(target.readPixels());
       ++captured;
     }
@@ -209,7 +209,7 @@ FrameStats runViewerWindow(ui::ViewerSession& session, const ArmTrackingParams& 
     gfx::FrameScene scene = arm_view.scene(s.now, s.history, camera, scene_options);
     if (run.exercise) addExerciseOverlay(run.exercise->overlay(), arm_view.shoulderWorld(), scene);
     renderer.draw(scene, *target);
-    target->resolve();
+    renderer.resolve(*target);  // the UI goes over it in the window's framebuffer
     // The resolved sRGB image goes to the window's framebuffer as it is.
     glDisable(GL_FRAMEBUFFER_SRGB);
     target->blitTo(0, width, height);

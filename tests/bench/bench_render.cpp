@@ -63,7 +63,7 @@ void timeFrame(gfx::Renderer& renderer, const gfx::FrameScene& scene, gfx::Rende
   const double cpu_start_ms = processCpuMs();
   const auto start = Clock::now();
   renderer.draw(scene, target, mode);
-  target.resolve();
+  renderer.resolve(target);
   glFinish();
   times.wall_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
   times.cpu_ms.push_back(processCpuMs() - cpu_start_ms);
@@ -148,7 +148,7 @@ int main(int argc, char** argv) {
     std::vector<view::ArmPoseSample> history;
     for (const auto& h : history_states) history.push_back({h.t_s, h.q_G_from_upperarm, h.elbow_rad});
     renderer.draw(arm_view.scene({state.t_s, state.q_G_from_upperarm, state.elbow_rad}, history, camera), target);
-    target.resolve();
+    renderer.resolve(target);
     glFlush();  // submitted
     const auto submitted = Clock::now();
     glFinish();

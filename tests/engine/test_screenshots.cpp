@@ -41,7 +41,7 @@ struct Scene {
     options.trails = overlays;
     options.sensor_gizmo = overlays;
     renderer.draw(arm_view.scene(pose, {}, camera, options), target);
-    target.resolve();
+    renderer.resolve(target);
     return {target.readPixels(), camera.clipFromWorld(static_cast<float>(width) / static_cast<float>(height))};
   }
 };
@@ -162,4 +162,43 @@ TEST_CASE("frames match the reference images (llvmpipe) within the stated tolera
     CHECK(mean < 1.0);
     CHECK(far_fraction < 0.003);
   }
+}
+
+TEST_CASE("partial resolve: the shipped human in any pose, with trails and gizmo, resolves to the very pixels of a full resolve") {
+  Scene s;
+  view::ArmViewOptions options;
+  options.trails = true;
+  options.sensor_gizmo = true;
+  const int width = 320, height = 180;
+  gfx::RenderTarget target(width, height, 4);
+  std::vector<view::ArmPoseSample> history;
+  long region_pixels = 0;
+  int poses = 0;
+  for (double t = 0.0; t < 3.0; t += 0.05) {
+    view::ArmPoseSample pose;
+    pose.t_s = t;
+    pose.q_G_from_upperarm = Eigen::AngleAxisd(1.4 * std::sin(1.3 * t), Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(1.2 * std::sin(0.9 * t), Eigen::Vector3d::UnitY());
+    pose.elbow_rad = 1.2 + 1.1 * std::sin(2.1 * t);
+    history.push_back(pose);
+    if (history.size() % 10 != 0) continue;
+    for (const gfx::CameraPreset preset :
+         {gfx::CameraPreset::kFront, gfx::CameraPreset::kSide, gfx::CameraPreset::kTop, gfx::CameraPreset::kThreeQuarter}) {
+      s.camera.applyPreset(preset, true);
+      const gfx::FrameScene scene = s.arm_view.scene(pose, history, s.camera, options);
+      s.renderer.draw(scene, target);
+      s.renderer.resolve(target);
+      const auto partial = target.readPixels().rgba;
+      const auto region = s.renderer.lastDrawnRegion();
+      REQUIRE(region.has_value());
+      region_pixels += static_cast<long>(region->x1 - region->x0) * (region->y1 - region->y0);
+      ++poses;
+      target.resolve();
+      INFO("t " << t << " s, preset " << static_cast<int>(preset));
+      CHECK(partial == target.readPixels().rgba);
+    }
+  }
+  const double mean_fraction = static_cast<double>(region_pixels) / (static_cast<double>(poses) * width * height);
+  MESSAGE("partial resolve: " << poses << " frames, mean region " << 100.0 * mean_fraction << " % of the frame");
+  CHECK(mean_fraction < 0.8);  // it does save work
 }

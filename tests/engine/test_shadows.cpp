@@ -1,7 +1,8 @@
 // The shadow map's box (Renderer::keyLight) is fitted to what casts shadows: a
 // rigid mesh whose node sits at its foot must still shadow the floor with all of its height.
 // The floor's unshadowed part is a cached background: it must follow every change of camera,
-// lights and target, frame for frame the same as a renderer drawing it afresh.
+// lights and target, frame for frame the same as a renderer drawing it afresh, and the
+// renderer's partial resolve over it must give every pixel a full resolve gives.
 #include <doctest/doctest.h>
 
 #include <glm/geometric.hpp>
@@ -95,7 +96,7 @@ TEST_CASE("a rigid mesh shadows the floor with all its height, not only near its
   CHECK(in_shadow < 0.7f * beside);
 }
 
-TEST_CASE("the cached floor background follows camera, lights and target: the same frames as a fresh renderer") {
+TEST_CASE("the cached floor background follows camera, lights and target: the same frames as a fresh renderer, fully resolved") {
   test::GlFixture gl;
   const assets::Model model = pillarModel();
   const gfx::GpuModel gpu(model);
@@ -107,18 +108,20 @@ TEST_CASE("the cached floor background follows camera, lights and target: the sa
   scene.camera.pitch_rad = 0.6f;
   scene.camera.distance_m = 4.5f;
   gfx::Renderer cached;
-  const auto frame = [&](gfx::Renderer& renderer, const gfx::RenderTarget& target) {
+  // The cached renderer resolves its own way (the resolved background, then only the
+  // rectangle the frame drew in); the fresh one resolves every pixel.
+  const auto frame = [&](gfx::Renderer& renderer, const gfx::RenderTarget& target, bool partial) {
     renderer.draw(scene, target);
-    target.resolve();
+    if (partial) renderer.resolve(target); else target.resolve();
     return target.readPixels().rgba;
   };
   gfx::RenderTarget small(160, 120, 4), large(200, 150, 4);
   std::vector<std::uint8_t> previous;
   const auto check = [&](const char* change, const gfx::RenderTarget& target) {
     INFO(change);
-    const auto image = frame(cached, target);
+    const auto image = frame(cached, target, true);
     gfx::Renderer fresh;
-    CHECK(image == frame(fresh, target));
+    CHECK(image == frame(fresh, target, false));
     CHECK(image != previous);  // the change is visible, so a stale background would show
     previous = image;
   };

@@ -71,6 +71,15 @@ void RenderTarget::resolve() const {
   glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
+void RenderTarget::resolve(const PixelRect& rect) const {
+  const int x0 = std::clamp(rect.x0, 0, width_), x1 = std::clamp(rect.x1, 0, width_);
+  const int y0 = std::clamp(rect.y0, 0, height_), y1 = std::clamp(rect.y1, 0, height_);
+  if (x0 >= x1 || y0 >= y1) return;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+  glBlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
 void RenderTarget::blitTo(GLuint framebuffer, int width, int height) const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);

@@ -28,6 +28,32 @@ void setMat4(const ShaderProgram& p, const char* name, const glm::mat4& m) {
   glUniformMatrix4fv(p.uniform(name), 1, GL_FALSE, glm::value_ptr(m));
 }
 
+// The pixel rectangle that holds the projections of `points_world`, two pixels wider all round
+// (MSAA edge coverage); none when a point is at or behind the camera's plane, where the
+// projection of a triangle is no longer inside its corners' projections.
+std::optional<PixelRect> screenRegion(const std::vector<glm::vec3>& points_world, const glm::mat4& clip_from_world, int width,
+                                      int height) {
+  glm::vec2 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+  for (const glm::vec3& p : points_world) {
+    const glm::vec4 clip = clip_from_world * glm::vec4(p, 1.0f);
+    if (!(clip.w > 1e-5f)) return std::nullopt;
+    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+    lo = glm::min(lo, ndc);
+    hi = glm::max(hi, ndc);
+  }
+  if (points_world.empty()) return PixelRect{};
+  if (!std::isfinite(lo.x) || !std::isfinite(lo.y) || !std::isfinite(hi.x) || !std::isfinite(hi.y)) return std::nullopt;
+  const auto pixel = [](float ndc, int size, float round) {
+    return static_cast<int>(std::clamp(round + (ndc * 0.5f + 0.5f) * static_cast<float>(size), -4.0f, static_cast<float>(size) + 4.0f));
+  };
+  PixelRect r{pixel(lo.x, width, -3.0f), pixel(lo.y, height, -3.0f), pixel(hi.x, width, 3.0f), pixel(hi.y, height, 3.0f)};
+  r.x0 = std::max(r.x0, 0);
+  r.y0 = std::max(r.y0, 0);
+  r.x1 = std::min(r.x1, width);
+  r.y1 = std::min(r.y1, height);
+  return r;
+}
+
 std::filesystem::file_time_type newestShader(const std::filesystem::path& dir) {
   std::filesystem::file_time_type newest{};
   std::error_code error;
@@ -289,6 +315,7 @@ void Renderer::drawRibbons(const FrameScene& scene, const glm::mat4& clip_from_w
     }
   }
   if (vertices.empty()) return;
+  for (const RibbonVertex& v : vertices) drawn_points_world_.emplace_back(v.position[0], v.position[1], v.position[2]);
   programs_.line.use();
   setMat4(programs_.line, "u_clip_from_world", clip_from_world);
   glBindVertexArray(ribbon_vao_);
@@ -327,6 +354,7 @@ void Renderer::drawFloor(const FrameScene& scene, const glm::mat4& clip_from_wor
           ? shadowFootprintOnFloor(light.world_from_view, light.casters_view_xy, scene.floor_height_m, lo, hi)
           : std::vector<glm::vec3>{{lo.x, c.y, lo.y}, {lo.x, c.y, hi.y}, {hi.x, c.y, hi.y}, {hi.x, c.y, lo.y}};
   if (polygon.size() < 3) return;
+  if (pass == FloorPass::kShadowFootprint) drawn_points_world_.insert(drawn_points_world_.end(), polygon.begin(), polygon.end());
   std::vector<glm::vec3> fan;  // (n - 2) triangles
   for (std::size_t i = 2; i < polygon.size(); ++i) {
     fan.insert(fan.end(), {polygon[0], polygon[i - 1], polygon[i]});
@@ -378,12 +406,28 @@ void Renderer::drawBackground(const FrameScene& scene, const RenderTarget& targe
       glBindFramebuffer(GL_FRAMEBUFFER, background_fbo_);
       glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, background_color_);
       if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) throw GfxError("background framebuffer incomplete");
+      glDeleteFramebuffers(1, &background_resolved_fbo_);
+      glDeleteRenderbuffers(1, &background_resolved_color_);
+      glGenRenderbuffers(1, &background_resolved_color_);
+      glBindRenderbuffer(GL_RENDERBUFFER, background_resolved_color_);
+      glRenderbufferStorage(GL_RENDERBUFFER, GL_SRGB8_ALPHA8, target.width(), target.height());
+      glGenFramebuffers(1, &background_resolved_fbo_);
+      glBindFramebuffer(GL_FRAMEBUFFER, background_resolved_fbo_);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, background_resolved_color_);
+      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        throw GfxError("resolved background framebuffer incomplete");
+      }
     }
     glBindFramebuffer(GL_FRAMEBUFFER, background_fbo_);
     const glm::vec3& bg = scene.lights.background;
     glClearColor(bg.r, bg.g, bg.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     drawFloor(scene, clip_from_world, light, FloorPass::kBackground);
+    // Resolved as target.resolve() would (GL_FRAMEBUFFER_SRGB on: averaged in linear).
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, background_fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, background_resolved_fbo_);
+    glBlitFramebuffer(0, 0, target.width(), target.height(), 0, 0, target.width(), target.height(), GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
     background_key_ = key;
   }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, background_fbo_);
@@ -399,6 +443,8 @@ void Renderer::draw(const FrameScene& scene, const RenderTarget& target, Shading
   const glm::mat4 clip_from_world = scene.camera.clipFromWorld(aspect);
   const KeyLight light = keyLight(scene);
   const glm::mat4& light_clip_from_world = light.clip_from_world;
+  last_frame_ = {target.multisampledFramebuffer(), target.width(), target.height(), false, std::nullopt};
+  drawn_points_world_.clear();
   target.bind();
   glEnable(GL_DEPTH_TEST);
   glEnable(GL_FRAMEBUFFER_SRGB);
@@ -412,6 +458,7 @@ void Renderer::draw(const FrameScene& scene, const RenderTarget& target, Shading
   const bool below_floor = eye.y < scene.floor_height_m;
   if (mode == ShadingMode::kFull && !below_floor) {
     drawBackground(scene, target, clip_from_world, light);
+    last_frame_.over_background = true;
   } else {
     glClearColor(bg.r, bg.g, bg.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -447,6 +494,58 @@ void Renderer::draw(const FrameScene& scene, const RenderTarget& target, Shading
   if (below_floor) drawFloor(scene, clip_from_world, light, FloorPass::kDepthTested);
 
   drawRibbons(scene, clip_from_world);
+  if (last_frame_.over_background && addFigureBounds(scene, drawn_points_world_)) {
+    last_frame_.region = screenRegion(drawn_points_world_, clip_from_world, target.width(), target.height());
+  }
+}
+
+bool Renderer::addFigureBounds(const FrameScene& scene, std::vector<glm::vec3>& points_world) const {
+  if (!scene.model || !scene.gpu_model) return true;
+  const auto add_box = [&](const glm::mat4& world_from_box, const glm::vec3& lo, const glm::vec3& hi) {
+    for (int corner = 0; corner < 8; ++corner) {
+      const glm::vec3 p(corner & 1 ? hi.x : lo.x, corner & 2 ? hi.y : lo.y, corner & 4 ? hi.z : lo.z);
+      points_world.emplace_back(world_from_box * glm::vec4(p, 1.0f));
+    }
+  };
+  for (const GpuDraw& draw : scene.gpu_model->draws()) {
+    // As drawModel decides it: skinned by the frame's joint matrices, else rigid at its node.
+    const bool skinned = draw.skin >= 0 && static_cast<std::size_t>(draw.skin) < scene.joint_matrices.size();
+    const glm::mat4 node_global = !skinned && static_cast<std::size_t>(draw.node) < scene.node_globals.size()
+                                      ? scene.node_globals[draw.node]
+                                      : glm::mat4(1.0f);
+    for (const GpuPrimitive& primitive : scene.gpu_model->meshes()[draw.mesh]) {
+      if (!skinned) {
+        add_box(scene.world_from_model * node_global, primitive.bounds_min, primitive.bounds_max);
+        continue;
+      }
+      if (!primitive.skin_bounded) return false;
+      const auto& joints = scene.joint_matrices[draw.skin];
+      for (const GpuPrimitive::JointBox& box : primitive.joint_boxes) {
+        // A joint past the frame's matrices reads whatever the block held: no bound.
+        if (static_cast<std::size_t>(box.joint) >= std::min(joints.size(), si::kMaxJoints)) return false;
+        add_box(scene.world_from_model * joints[box.joint], box.min, box.max);
+      }
+    }
+  }
+  return true;
+}
+
+void Renderer::resolve(const RenderTarget& target) const {
+  glEnable(GL_FRAMEBUFFER_SRGB);  // as draw() leaves it: the resolve averages in linear
+  const LastFrame& f = last_frame_;
+  if (!f.over_background || !f.region || f.target_fbo != target.multisampledFramebuffer() || f.width != target.width() ||
+      f.height != target.height()) {
+    target.resolve();
+    return;
+  }
+  // The background's pixels as they are (no sRGB conversion on a copy), then the frame's.
+  glDisable(GL_FRAMEBUFFER_SRGB);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, background_resolved_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.resolvedFramebuffer());
+  glBlitFramebuffer(0, 0, target.width(), target.height(), 0, 0, target.width(), target.height(), GL_COLOR_BUFFER_BIT,
+                    GL_NEAREST);
+  glEnable(GL_FRAMEBUFFER_SRGB);
+  target.resolve(*f.region);
 }
 
 }  // namespace armtracker::gfx

@@ -16,6 +16,11 @@ struct Image8 {
   const std::uint8_t* pixel(int x, int y) const { return &rgba[(static_cast<std::size_t>(y) * width + x) * 4]; }
 };
 
+// A pixel rectangle, GL's way round: origin bottom left, x1 and y1 exclusive.
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
 class RenderTarget {
  public:
   RenderTarget(int width, int height, int samples);  // samples 1 = no MSAA; throws GfxError
@@ -29,6 +34,8 @@ class RenderTarget {
   GLuint multisampledFramebuffer() const { return msaa_fbo_; }
   void bind() const;          // draw into the multisampled buffers
   void resolve() const;       // MSAA -> the single-sample sRGB buffer
+  void resolve(const PixelRect& rect) const;  // only that rectangle (clamped to the target)
+  GLuint resolvedFramebuffer() const { return resolve_fbo_; }
   // Into another framebuffer (0 = a window's default framebuffer).
   void blitTo(GLuint framebuffer, int width, int height) const;
   Image8 readPixels() const;  // after resolve(); flipped to rows top to bottom

@@ -69,8 +69,18 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Binds the target and draws into its multisampled buffers (resolve() is the caller's).
+  // Binds the target and draws into its multisampled buffers.
   void draw(const FrameScene& scene, const RenderTarget& target, ShadingMode mode = ShadingMode::kFull);
+  // Resolves what draw() just drew into `target`: where the frame went over the cached
+  // background, the background's resolved image and then only the rectangle the frame drew
+  // in (the figure's skinning bounds, the shadow footprint, the trails, all projected), the
+  // same pixels as target.resolve() for a fraction of the work. Anything drawn into the target
+  // after draw() (a UI layer) needs target.resolve() instead.
+  void resolve(const RenderTarget& target) const;
+  // The rectangle resolve() will resolve for the last frame; none: all of it.
+  std::optional<PixelRect> lastDrawnRegion() const {
+    return last_frame_.over_background ? last_frame_.region : std::nullopt;
+  }
   // Re-reads the shaders if a file changed; on an error keeps the old programs and returns
   // the message (the window shows it), else an empty string.
   std::string reloadIfChanged();
@@ -82,6 +92,9 @@ class Renderer {
   Programs loadPrograms() const;
   void drawModel(const FrameScene& scene, const ShaderProgram& program, const glm::mat4& clip_from_world, bool depth_only);
   void drawShadowMap(const FrameScene& scene, const glm::mat4& light_clip_from_world);
+  // Appends points whose hull holds the posed figure (GpuPrimitive::joint_boxes); false where
+  // no such bound exists.
+  bool addFigureBounds(const FrameScene& scene, std::vector<glm::vec3>& points_world) const;
   void drawRibbons(const FrameScene& scene, const glm::mat4& clip_from_world);
   // The whole floor unshadowed (the cached background), only where the light's box meets it
   // with its shadow (over that background), or the whole of it shadowed and depth-tested
@@ -118,7 +131,18 @@ class Renderer {
   int shadow_size_ = 512;  // 4 mm texels over a standing figure (keyLight): cheap on llvmpipe
   GLuint floor_vao_ = 0, floor_vbo_ = 0;
   GLuint background_fbo_ = 0, background_color_ = 0;  // multisampled, as the target's colour
+  GLuint background_resolved_fbo_ = 0, background_resolved_color_ = 0;  // single-sample
   std::optional<BackgroundKey> background_key_;
+  // The last frame draw() drew: into which target, over the cached background or not, and
+  // the rectangle it drew in (none: unknown, resolve everything).
+  struct LastFrame {
+    GLuint target_fbo = 0;
+    int width = 0, height = 0;
+    bool over_background = false;
+    std::optional<PixelRect> region;
+  };
+  LastFrame last_frame_;
+  std::vector<glm::vec3> drawn_points_world_;  // this frame's, for last_frame_.region
   GLuint ribbon_vao_ = 0, ribbon_vbo_ = 0;
 };
 
