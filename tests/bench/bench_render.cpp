@@ -71,14 +71,20 @@ void timeFrame(gfx::Renderer& renderer, const gfx::FrameScene& scene, gfx::Rende
 
 // The two modes interleaved frame by frame on the same poses, so that whatever else the
 // machine does in the meantime weighs on both alike; the ratio is the median of the
-// per-frame ratios.
+// per-frame ratios. Each mode has its own renderer and target, as two views would: a
+// renderer keeps state per frame (the cached background, what it last resolved).
 struct Comparison {
   FrameTimes full, bare;
   std::vector<double> wall_ratio, cpu_ratio;
 };
 
-Comparison compareModes(gfx::Renderer& renderer, const view::ArmView& arm_view, gfx::RenderTarget& target, int frames,
-                        bool orbit) {
+struct View {
+  explicit View(int samples) : target(1280, 720, samples) {}
+  gfx::Renderer renderer;
+  gfx::RenderTarget target;
+};
+
+Comparison compareModes(View& full, View& bare, const view::ArmView& arm_view, int frames, bool orbit) {
   auto camera = arm_view.defaultCamera();
   std::vector<view::ArmPoseSample> history;
   Comparison c;
@@ -88,8 +94,8 @@ Comparison compareModes(gfx::Renderer& renderer, const view::ArmView& arm_view, 
     if (history.size() > 240) history.erase(history.begin());
     if (orbit) camera.orbit(0.01f, 0.0f);
     const gfx::FrameScene scene = arm_view.scene(history.back(), history, camera);
-    timeFrame(renderer, scene, target, gfx::ShadingMode::kFull, f < 0 ? warm_up : c.full);
-    timeFrame(renderer, scene, target, gfx::ShadingMode::kUnlitBaseline, f < 0 ? warm_up : c.bare);
+    timeFrame(full.renderer, scene, full.target, gfx::ShadingMode::kFull, f < 0 ? warm_up : c.full);
+    timeFrame(bare.renderer, scene, bare.target, gfx::ShadingMode::kUnlitBaseline, f < 0 ? warm_up : c.bare);
     if (f >= 0) {
       c.wall_ratio.push_back(c.full.wall_ms.back() / c.bare.wall_ms.back());
       c.cpu_ratio.push_back(c.full.cpu_ms.back() / c.bare.cpu_ms.back());
@@ -110,14 +116,15 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--samples")) samples = std::max(1, std::atoi(argv[i + 1]));
   }
   gfx::HeadlessContext context;
-  gfx::Renderer renderer;
+  View full(samples), bare(samples);
+  gfx::Renderer& renderer = full.renderer;
+  gfx::RenderTarget& target = full.target;
   const view::ArmView arm_view(model, ArmGeometry{});
-  gfx::RenderTarget target(1280, 720, samples);
   std::printf("bench_render: %s; %s\nmodel %s: %zu triangles; 1280x720, 4x MSAA, %d frames each\n", context.platform().c_str(),
               context.renderer().c_str(), model.c_str(), arm_view.triangleCount(), frames);
 
-  const Comparison c = compareModes(renderer, arm_view, target, frames, false);
-  const Comparison orbiting = compareModes(renderer, arm_view, target, frames, true);
+  const Comparison c = compareModes(full, bare, arm_view, frames, false);
+  const Comparison orbiting = compareModes(full, bare, arm_view, frames, true);
   const double full_ms = percentile(c.full.wall_ms, 0.5), bare_ms = percentile(c.bare.wall_ms, 0.5);
   std::printf("%-44s %9s %9s %8s %12s\n", "", "median ms", "p99 ms", "fps", "CPU ms/frame");
   std::printf("%-44s %9.2f %9.2f %8.1f %12.2f\n", "default scene (PBR, shadows, floor, trails)", full_ms,

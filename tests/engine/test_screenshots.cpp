@@ -186,7 +186,10 @@ TEST_CASE("partial resolve: the shipped human in any pose, with trails and gizmo
          {gfx::CameraPreset::kFront, gfx::CameraPreset::kSide, gfx::CameraPreset::kTop, gfx::CameraPreset::kThreeQuarter}) {
       s.camera.applyPreset(preset, true);
       const gfx::FrameScene scene = s.arm_view.scene(pose, history, s.camera, options);
-      s.renderer.draw(scene, target);
+      s.renderer.draw(scene, target);  // a new camera: the background is redrawn, resolved whole
+      s.renderer.resolve(target);
+      CHECK_FALSE(s.renderer.lastDrawnRegion().has_value());
+      s.renderer.draw(scene, target);  // the same camera: partial
       s.renderer.resolve(target);
       const auto partial = target.readPixels().rgba;
       const auto region = s.renderer.lastDrawnRegion();
@@ -201,4 +204,34 @@ TEST_CASE("partial resolve: the shipped human in any pose, with trails and gizmo
   const double mean_fraction = static_cast<double>(region_pixels) / (static_cast<double>(poses) * width * height);
   MESSAGE("partial resolve: " << poses << " frames, mean region " << 100.0 * mean_fraction << " % of the frame");
   CHECK(mean_fraction < 0.8);  // it does save work
+}
+
+TEST_CASE("partial resolve: frame after frame of a moving arm, the background takes back what the arm left") {
+  Scene s;
+  gfx::Renderer reference_renderer;  // full resolves, into its own target
+  view::ArmViewOptions options;
+  options.trails = true;
+  const int width = 320, height = 180;
+  gfx::RenderTarget target(width, height, 4), reference(width, height, 4);
+  std::vector<view::ArmPoseSample> history;
+  int partial_frames = 0, differing = 0;
+  for (int frame = 0; frame < 40; ++frame) {
+    view::ArmPoseSample pose;
+    pose.t_s = frame / 30.0;
+    // Fast enough that each frame's rectangle leaves part of the last one behind.
+    pose.q_G_from_upperarm = Eigen::AngleAxisd(1.5 * std::sin(0.4 * frame), Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(0.8 * std::cos(0.3 * frame), Eigen::Vector3d::UnitY());
+    pose.elbow_rad = 1.0 + std::sin(0.5 * frame);
+    history.push_back(pose);
+    if (frame == 20) s.camera.orbit(0.4f, 0.0f);  // one redraw of the background midway
+    const gfx::FrameScene scene = s.arm_view.scene(pose, history, s.camera, options);
+    s.renderer.draw(scene, target);
+    s.renderer.resolve(target);
+    partial_frames += s.renderer.lastDrawnRegion().has_value();
+    reference_renderer.draw(scene, reference);
+    reference.resolve();
+    differing += target.readPixels().rgba != reference.readPixels().rgba;
+  }
+  CHECK(partial_frames >= 36);
+  CHECK(differing == 0);
 }

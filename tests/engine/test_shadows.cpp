@@ -119,7 +119,10 @@ TEST_CASE("the cached floor background follows camera, lights and target: the sa
   std::vector<std::uint8_t> previous;
   const auto check = [&](const char* change, const gfx::RenderTarget& target) {
     INFO(change);
+    // The frame after a change redraws the background (and resolves whole); the next one,
+    // unchanged, resolves only its rectangle over the background resolved once.
     const auto image = frame(cached, target, true);
+    CHECK(image == frame(cached, target, true));
     gfx::Renderer fresh;
     CHECK(image == frame(fresh, target, false));
     CHECK(image != previous);  // the change is visible, so a stale background would show

@@ -66,6 +66,7 @@ void RenderTarget::bind() const {
 }
 
 void RenderTarget::resolve() const {
+  ++resolve_count_;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
   glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -74,6 +75,7 @@ void RenderTarget::resolve() const {
 void RenderTarget::resolve(const PixelRect& rect) const {
   const int x0 = std::clamp(rect.x0, 0, width_), x1 = std::clamp(rect.x1, 0, width_);
   const int y0 = std::clamp(rect.y0, 0, height_), y1 = std::clamp(rect.y1, 0, height_);
+  ++resolve_count_;
   if (x0 >= x1 || y0 >= y1) return;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);

@@ -406,29 +406,15 @@ void Renderer::drawBackground(const FrameScene& scene, const RenderTarget& targe
       glBindFramebuffer(GL_FRAMEBUFFER, background_fbo_);
       glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, background_color_);
       if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) throw GfxError("background framebuffer incomplete");
-      glDeleteFramebuffers(1, &background_resolved_fbo_);
-      glDeleteRenderbuffers(1, &background_resolved_color_);
-      glGenRenderbuffers(1, &background_resolved_color_);
-      glBindRenderbuffer(GL_RENDERBUFFER, background_resolved_color_);
-      glRenderbufferStorage(GL_RENDERBUFFER, GL_SRGB8_ALPHA8, target.width(), target.height());
-      glGenFramebuffers(1, &background_resolved_fbo_);
-      glBindFramebuffer(GL_FRAMEBUFFER, background_resolved_fbo_);
-      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, background_resolved_color_);
-      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-        throw GfxError("resolved background framebuffer incomplete");
-      }
     }
     glBindFramebuffer(GL_FRAMEBUFFER, background_fbo_);
     const glm::vec3& bg = scene.lights.background;
     glClearColor(bg.r, bg.g, bg.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     drawFloor(scene, clip_from_world, light, FloorPass::kBackground);
-    // Resolved as target.resolve() would (GL_FRAMEBUFFER_SRGB on: averaged in linear).
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, background_fbo_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, background_resolved_fbo_);
-    glBlitFramebuffer(0, 0, target.width(), target.height(), 0, 0, target.width(), target.height(), GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
     background_key_ = key;
+    ++background_version_;
+    last_frame_.background_redrawn = true;
   }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, background_fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.multisampledFramebuffer());
@@ -443,7 +429,7 @@ void Renderer::draw(const FrameScene& scene, const RenderTarget& target, Shading
   const glm::mat4 clip_from_world = scene.camera.clipFromWorld(aspect);
   const KeyLight light = keyLight(scene);
   const glm::mat4& light_clip_from_world = light.clip_from_world;
-  last_frame_ = {target.multisampledFramebuffer(), target.width(), target.height(), false, std::nullopt};
+  last_frame_ = {target.multisampledFramebuffer(), target.width(), target.height(), false, false, std::nullopt};
   drawn_points_world_.clear();
   target.bind();
   glEnable(GL_DEPTH_TEST);
@@ -530,22 +516,28 @@ bool Renderer::addFigureBounds(const FrameScene& scene, std::vector<glm::vec3>& 
   return true;
 }
 
-void Renderer::resolve(const RenderTarget& target) const {
+void Renderer::resolve(const RenderTarget& target) {
   glEnable(GL_FRAMEBUFFER_SRGB);  // as draw() leaves it: the resolve averages in linear
   const LastFrame& f = last_frame_;
-  if (!f.over_background || !f.region || f.target_fbo != target.multisampledFramebuffer() || f.width != target.width() ||
-      f.height != target.height()) {
+  const bool this_target = f.target_fbo == target.multisampledFramebuffer() && f.width == target.width() &&
+                           f.height == target.height();
+  // The target's resolved image still holds the background outside what the previous frame
+  // resolved, if that frame was ours, over the same background, and nothing has resolved
+  // into the target since. Then this frame's rectangle and the previous one's (which the
+  // background must reclaim) are all that change.
+  const bool partial = this_target && f.over_background && !f.background_redrawn && f.region && resolved_.region &&
+                       resolved_.target_fbo == target.multisampledFramebuffer() &&
+                       resolved_.resolve_count == target.resolveCount() &&
+                       resolved_.background_version == background_version_;
+  if (partial) {
+    const PixelRect& a = *f.region;
+    const PixelRect& b = *resolved_.region;
+    target.resolve({std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)});
+  } else {
     target.resolve();
-    return;
   }
-  // The background's pixels as they are (no sRGB conversion on a copy), then the frame's.
-  glDisable(GL_FRAMEBUFFER_SRGB);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, background_resolved_fbo_);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.resolvedFramebuffer());
-  glBlitFramebuffer(0, 0, target.width(), target.height(), 0, 0, target.width(), target.height(), GL_COLOR_BUFFER_BIT,
-                    GL_NEAREST);
-  glEnable(GL_FRAMEBUFFER_SRGB);
-  target.resolve(*f.region);
+  resolved_ = {target.multisampledFramebuffer(), target.resolveCount(), background_version_,
+               this_target && f.over_background ? f.region : std::nullopt};
 }
 
 }  // namespace armtracker::gfx

@@ -35,7 +35,8 @@ class RenderTarget {
   void bind() const;          // draw into the multisampled buffers
   void resolve() const;       // MSAA -> the single-sample sRGB buffer
   void resolve(const PixelRect& rect) const;  // only that rectangle (clamped to the target)
-  GLuint resolvedFramebuffer() const { return resolve_fbo_; }
+  // Resolves so far (either kind): who last wrote the resolved image can tell if it is still theirs.
+  std::uint64_t resolveCount() const { return resolve_count_; }
   // Into another framebuffer (0 = a window's default framebuffer).
   void blitTo(GLuint framebuffer, int width, int height) const;
   Image8 readPixels() const;  // after resolve(); flipped to rows top to bottom
@@ -43,6 +44,7 @@ class RenderTarget {
  private:
   int width_, height_;
   int samples_ = 0;
+  mutable std::uint64_t resolve_count_ = 0;
   GLuint msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;
   GLuint resolve_fbo_ = 0, resolve_color_ = 0;
 };

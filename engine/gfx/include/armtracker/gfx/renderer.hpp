@@ -2,6 +2,7 @@
 // The scene renderer: the posed glTF model (GPU skinning, PBR), a floor grid, the key light's
 // shadows, fading trails and a sensor-axes gizmo. It draws into whatever framebuffer is bound
 // (a RenderTarget, headless or under a window), so window and EGL share every pixel of it.
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <vector>
@@ -71,15 +72,15 @@ class Renderer {
 
   // Binds the target and draws into its multisampled buffers.
   void draw(const FrameScene& scene, const RenderTarget& target, ShadingMode mode = ShadingMode::kFull);
-  // Resolves what draw() just drew into `target`: where the frame went over the cached
-  // background, the background's resolved image and then only the rectangle the frame drew
-  // in (the figure's skinning bounds, the shadow footprint, the trails, all projected), the
-  // same pixels as target.resolve() for a fraction of the work. Anything drawn into the target
-  // after draw() (a UI layer) needs target.resolve() instead.
-  void resolve(const RenderTarget& target) const;
+  // Resolves what draw() just drew into `target`, the same pixels as target.resolve() for a
+  // fraction of the work: over an unchanged cached background, only this frame's rectangle
+  // (the figure's skinning bounds, the shadow footprint, the trails, all projected) and the
+  // previous frame's, which the background takes back. Anything drawn into the target after
+  // draw() (a UI layer) needs target.resolve() instead.
+  void resolve(const RenderTarget& target);
   // The rectangle resolve() will resolve for the last frame; none: all of it.
   std::optional<PixelRect> lastDrawnRegion() const {
-    return last_frame_.over_background ? last_frame_.region : std::nullopt;
+    return last_frame_.over_background && !last_frame_.background_redrawn ? last_frame_.region : std::nullopt;
   }
   // Re-reads the shaders if a file changed; on an error keeps the old programs and returns
   // the message (the window shows it), else an empty string.
@@ -131,7 +132,7 @@ class Renderer {
   int shadow_size_ = 512;  // 4 mm texels over a standing figure (keyLight): cheap on llvmpipe
   GLuint floor_vao_ = 0, floor_vbo_ = 0;
   GLuint background_fbo_ = 0, background_color_ = 0;  // multisampled, as the target's colour
-  GLuint background_resolved_fbo_ = 0, background_resolved_color_ = 0;  // single-sample
+  std::uint64_t background_version_ = 0;  // counts redraws
   std::optional<BackgroundKey> background_key_;
   // The last frame draw() drew: into which target, over the cached background or not, and
   // the rectangle it drew in (none: unknown, resolve everything).
@@ -139,9 +140,19 @@ class Renderer {
     GLuint target_fbo = 0;
     int width = 0, height = 0;
     bool over_background = false;
+    bool background_redrawn = false;  // then resolving it as well would cost more than it saves
     std::optional<PixelRect> region;
   };
   LastFrame last_frame_;
+  // What the last resolve() left in a target's resolved image: the background, except inside
+  // `region` (none: not known to be so).
+  struct Resolved {
+    GLuint target_fbo = 0;
+    std::uint64_t resolve_count = 0;  // RenderTarget::resolveCount() just after
+    std::uint64_t background_version = 0;
+    std::optional<PixelRect> region;
+  };
+  Resolved resolved_;
   std::vector<glm::vec3> drawn_points_world_;  // this frame's, for last_frame_.region
   GLuint ribbon_vao_ = 0, ribbon_vbo_ = 0;
 };
