@@ -61,6 +61,18 @@ float meanLuminance(const gfx::Image8& image, glm::ivec2 centre, int radius) {
   return n > 0 ? sum / static_cast<float>(n) : 0.0f;
 }
 
+// The pillar on its node at the origin, seen from above at `pitch_rad`.
+gfx::FrameScene pillarScene(const assets::Model& model, const gfx::GpuModel& gpu, float pitch_rad) {
+  gfx::FrameScene scene;
+  scene.model = &model;
+  scene.gpu_model = &gpu;
+  scene.node_globals = {glm::mat4(1.0f)};
+  scene.camera.target_world = {-0.3f, 0.4f, -0.4f};
+  scene.camera.pitch_rad = pitch_rad;
+  scene.camera.distance_m = 4.5f;
+  return scene;
+}
+
 }  // namespace
 
 TEST_CASE("a rigid mesh shadows the floor with all its height, not only near its node") {
@@ -68,13 +80,7 @@ TEST_CASE("a rigid mesh shadows the floor with all its height, not only near its
   gfx::Renderer renderer;
   const assets::Model model = pillarModel();
   const gfx::GpuModel gpu(model);
-  gfx::FrameScene scene;
-  scene.model = &model;
-  scene.gpu_model = &gpu;
-  scene.node_globals = {glm::mat4(1.0f)};
-  scene.camera.target_world = {-0.3f, 0.4f, -0.4f};
-  scene.camera.pitch_rad = 0.8f;
-  scene.camera.distance_m = 4.5f;
+  const gfx::FrameScene scene = pillarScene(model, gpu, 0.8f);
   const int width = 320, height = 240;
   gfx::RenderTarget target(width, height, 4);
   renderer.draw(scene, target);
@@ -100,16 +106,10 @@ TEST_CASE("the cached floor background follows camera, lights and target: the sa
   test::GlFixture gl;
   const assets::Model model = pillarModel();
   const gfx::GpuModel gpu(model);
-  gfx::FrameScene scene;
-  scene.model = &model;
-  scene.gpu_model = &gpu;
-  scene.node_globals = {glm::mat4(1.0f)};
-  scene.camera.target_world = {-0.3f, 0.4f, -0.4f};
-  scene.camera.pitch_rad = 0.6f;
-  scene.camera.distance_m = 4.5f;
+  gfx::FrameScene scene = pillarScene(model, gpu, 0.6f);
   gfx::Renderer cached;
-  // The cached renderer resolves its own way (the resolved background, then only the
-  // rectangle the frame drew in); the fresh one resolves every pixel.
+  // The cached renderer resolves its own way (only what changed, over the background); the
+  // fresh one resolves every pixel.
   const auto frame = [&](gfx::Renderer& renderer, const gfx::RenderTarget& target, bool partial) {
     renderer.draw(scene, target);
     if (partial) renderer.resolve(target); else target.resolve();

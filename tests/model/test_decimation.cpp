@@ -40,6 +40,11 @@ void checkClosedSphereTopology(const model::TriangleMesh& mesh) {
   CHECK(V - E + F == 2);
 }
 
+void checkSameMesh(const model::TriangleMesh& a, const model::TriangleMesh& b) {
+  CHECK(a.positions_m == b.positions_m);
+  CHECK(a.triangles == b.triangles);
+}
+
 double longestEdge_m(const model::TriangleMesh& mesh) {
   double longest = 0.0;
   for (const auto& t : mesh.triangles) {
@@ -98,9 +103,7 @@ TEST_CASE("decimate: a sphere keeps its shape and topology with far fewer triang
   CHECK(longestEdge_m(output) <= params.max_edge_m);
 
   // Deterministic.
-  const model::TriangleMesh again = model::decimate(input, params);
-  CHECK(again.positions_m == output.positions_m);
-  CHECK(again.triangles == output.triangles);
+  checkSameMesh(model::decimate(input, params), output);
 }
 
 TEST_CASE("decimate: vertices the caller keeps stay, edges it refuses are never made") {
@@ -148,17 +151,11 @@ TEST_CASE("decimate: vertices the caller keeps stay, edges it refuses are never 
   }
   CHECK(new_crossings == 0);
 
-  // Refusing every join leaves the mesh as it was.
+  // Refusing every join leaves the mesh as it was; so does a zero error bound on a surface
+  // curved everywhere.
   params.may_join = [](std::uint32_t, std::uint32_t) { return false; };
-  const model::TriangleMesh same = model::decimate(input, params);
-  CHECK(same.positions_m == input.positions_m);
-  CHECK(same.triangles == input.triangles);
-}
-
-TEST_CASE("decimate: a zero error bound changes nothing on a curved surface") {
-  const model::TriangleMesh input = sphere();
-  model::DecimationParams params;
+  checkSameMesh(model::decimate(input, params), input);
+  params.may_join = nullptr;
   params.max_error_m = 0.0;
-  const model::TriangleMesh output = model::decimate(input, params);
-  CHECK(output.triangles == input.triangles);
+  checkSameMesh(model::decimate(input, params), input);
 }
