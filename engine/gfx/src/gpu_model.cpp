@@ -1,10 +1,8 @@
 #include "armtracker/gfx/gpu_model.hpp"
 
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
-#include <vector>
 
 #include <glm/common.hpp>
 
@@ -73,28 +71,7 @@ GpuPrimitive upload(const assets::Primitive& primitive) {
       gpu.bounds_max = glm::max(gpu.bounds_max, p);
     }
   }
-  std::vector<int> box_of_joint;  // joint -> index into joint_boxes, -1 none yet
-  for (std::size_t i = 0; i < n; ++i) {
-    const PackedVertex& v = vertices[i];
-    float sum = 0.0f;
-    for (int k = 0; k < 4; ++k) {
-      const float w = v.weights[k];
-      sum += w;
-      if (w < 0.0f) gpu.skin_bounded = false;
-      if (w <= 0.0f) continue;
-      const int joint = v.joints[k];
-      if (static_cast<std::size_t>(joint) >= box_of_joint.size()) box_of_joint.resize(joint + 1, -1);
-      const glm::vec3 p(v.position[0], v.position[1], v.position[2]);
-      if (box_of_joint[joint] < 0) {
-        box_of_joint[joint] = static_cast<int>(gpu.joint_boxes.size());
-        gpu.joint_boxes.push_back({joint, p, p});
-      }
-      auto& box = gpu.joint_boxes[box_of_joint[joint]];
-      box.min = glm::min(box.min, p);
-      box.max = glm::max(box.max, p);
-    }
-    if (std::abs(sum - 1.0f) > 1e-3f) gpu.skin_bounded = false;
-  }
+  gpu.skin_bounds = skinBounds(primitive);
   gpu.index_count = static_cast<GLsizei>(primitive.indices.size());
   gpu.vertex_count = static_cast<GLsizei>(n);
   glGenBuffers(1, &gpu.vertex_buffer);

@@ -28,32 +28,6 @@ void setMat4(const ShaderProgram& p, const char* name, const glm::mat4& m) {
   glUniformMatrix4fv(p.uniform(name), 1, GL_FALSE, glm::value_ptr(m));
 }
 
-// The pixel rectangle that holds the projections of `points_world`, two pixels wider all round
-// (MSAA edge coverage); none when a point is at or behind the camera's plane, where the
-// projection of a triangle is no longer inside its corners' projections.
-std::optional<PixelRect> screenRegion(const std::vector<glm::vec3>& points_world, const glm::mat4& clip_from_world, int width,
-                                      int height) {
-  glm::vec2 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-  for (const glm::vec3& p : points_world) {
-    const glm::vec4 clip = clip_from_world * glm::vec4(p, 1.0f);
-    if (!(clip.w > 1e-5f)) return std::nullopt;
-    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
-    lo = glm::min(lo, ndc);
-    hi = glm::max(hi, ndc);
-  }
-  if (points_world.empty()) return PixelRect{};
-  if (!std::isfinite(lo.x) || !std::isfinite(lo.y) || !std::isfinite(hi.x) || !std::isfinite(hi.y)) return std::nullopt;
-  const auto pixel = [](float ndc, int size, float round) {
-    return static_cast<int>(std::clamp(round + (ndc * 0.5f + 0.5f) * static_cast<float>(size), -4.0f, static_cast<float>(size) + 4.0f));
-  };
-  PixelRect r{pixel(lo.x, width, -3.0f), pixel(lo.y, height, -3.0f), pixel(hi.x, width, 3.0f), pixel(hi.y, height, 3.0f)};
-  r.x0 = std::max(r.x0, 0);
-  r.y0 = std::max(r.y0, 0);
-  r.x1 = std::min(r.x1, width);
-  r.y1 = std::min(r.y1, height);
-  return r;
-}
-
 std::filesystem::file_time_type newestShader(const std::filesystem::path& dir) {
   std::filesystem::file_time_type newest{};
   std::error_code error;
@@ -487,12 +461,6 @@ void Renderer::draw(const FrameScene& scene, const RenderTarget& target, Shading
 
 bool Renderer::addFigureBounds(const FrameScene& scene, std::vector<glm::vec3>& points_world) const {
   if (!scene.model || !scene.gpu_model) return true;
-  const auto add_box = [&](const glm::mat4& world_from_box, const glm::vec3& lo, const glm::vec3& hi) {
-    for (int corner = 0; corner < 8; ++corner) {
-      const glm::vec3 p(corner & 1 ? hi.x : lo.x, corner & 2 ? hi.y : lo.y, corner & 4 ? hi.z : lo.z);
-      points_world.emplace_back(world_from_box * glm::vec4(p, 1.0f));
-    }
-  };
   for (const GpuDraw& draw : scene.gpu_model->draws()) {
     // As drawModel decides it: skinned by the frame's joint matrices, else rigid at its node.
     const bool skinned = draw.skin >= 0 && static_cast<std::size_t>(draw.skin) < scene.joint_matrices.size();
@@ -501,15 +469,10 @@ bool Renderer::addFigureBounds(const FrameScene& scene, std::vector<glm::vec3>& 
                                       : glm::mat4(1.0f);
     for (const GpuPrimitive& primitive : scene.gpu_model->meshes()[draw.mesh]) {
       if (!skinned) {
-        add_box(scene.world_from_model * node_global, primitive.bounds_min, primitive.bounds_max);
-        continue;
-      }
-      if (!primitive.skin_bounded) return false;
-      const auto& joints = scene.joint_matrices[draw.skin];
-      for (const GpuPrimitive::JointBox& box : primitive.joint_boxes) {
-        // A joint past the frame's matrices reads whatever the block held: no bound.
-        if (static_cast<std::size_t>(box.joint) >= std::min(joints.size(), si::kMaxJoints)) return false;
-        add_box(scene.world_from_model * joints[box.joint], box.min, box.max);
+        addBoxCorners(scene.world_from_model * node_global, primitive.bounds_min, primitive.bounds_max, points_world);
+      } else if (!addSkinnedCorners(primitive.skin_bounds, scene.world_from_model, scene.joint_matrices[draw.skin],
+                                    si::kMaxJoints, points_world)) {
+        return false;
       }
     }
   }

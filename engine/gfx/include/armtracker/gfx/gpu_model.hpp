@@ -8,6 +8,7 @@
 #include <glm/vec3.hpp>
 
 #include "armtracker/assets/model.hpp"
+#include "armtracker/gfx/frame_bounds.hpp"
 #include "armtracker/gfx/gl.hpp"
 
 namespace armtracker::gfx {
@@ -24,17 +25,7 @@ struct GpuPrimitive {
   GLsizei shadow_index_count = 0;
   int material = -1;  // index into the model's materials, -1 = glTF's default material
   glm::vec3 bounds_min{0.0f}, bounds_max{0.0f};  // of the positions, mesh space (bind pose)
-  // For skinning: per joint that moves any vertex, the mesh-space box of the vertices it moves.
-  // A skinned vertex is a convex combination of its joints' transforms of it, so it lies in
-  // the hull of these boxes, each carried by its joint's matrix: a bound on the posed mesh
-  // (Renderer's partial resolve). skin_bounded is false where the weights are not convex
-  // (a negative weight, or sums off 1), and then there is no such bound.
-  struct JointBox {
-    int joint = 0;  // index into the skin's joint list
-    glm::vec3 min{0.0f}, max{0.0f};
-  };
-  std::vector<JointBox> joint_boxes;
-  bool skin_bounded = true;
+  SkinBounds skin_bounds;  // where skinning can put the vertices (frame_bounds.hpp)
 };
 
 struct GpuDraw {
