@@ -135,25 +135,21 @@ Renderer::KeyLight Renderer::keyLight(const FrameScene& scene) const {
     light.casters_view_xy = {{-1.6f, -1.6f}, {1.6f, -1.6f}, {1.6f, 1.6f}, {-1.6f, 1.6f}};
   } else {
     constexpr float kMargin_m = 0.3f;
-    const auto add = [&](const glm::mat4& light_from_local, const glm::vec3& point) {
-      const glm::vec2 p(light_from_local * glm::vec4(point, 1.0f));
-      for (const glm::vec2 corner : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
-        light.casters_view_xy.push_back(p + kMargin_m * corner);
-      }
-    };
     const glm::mat4 light_from_model = light_from_world * scene.world_from_model;
-    for (const glm::mat4& node : scene.node_globals) add(light_from_model * node, glm::vec3(0.0f));
+    std::vector<glm::vec3> casters_view;  // node origins, then rigid meshes' box corners
+    for (const glm::mat4& node : scene.node_globals) casters_view.emplace_back(light_from_model * node[3]);
     if (scene.gpu_model) {
       for (const GpuDraw& draw : scene.gpu_model->draws()) {
         if (draw.skin >= 0 || static_cast<std::size_t>(draw.node) >= scene.node_globals.size()) continue;
-        const glm::mat4 light_from_mesh = light_from_model * scene.node_globals[draw.node];
         for (const GpuPrimitive& primitive : scene.gpu_model->meshes()[draw.mesh]) {
-          for (int corner = 0; corner < 8; ++corner) {
-            add(light_from_mesh, glm::vec3(corner & 1 ? primitive.bounds_max.x : primitive.bounds_min.x,
-                                           corner & 2 ? primitive.bounds_max.y : primitive.bounds_min.y,
-                                           corner & 4 ? primitive.bounds_max.z : primitive.bounds_min.z));
-          }
+          addBoxCorners(light_from_model * scene.node_globals[draw.node], primitive.bounds_min, primitive.bounds_max,
+                        casters_view);
         }
+      }
+    }
+    for (const glm::vec3& p : casters_view) {
+      for (const glm::vec2 corner : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
+        light.casters_view_xy.push_back(glm::vec2(p) + kMargin_m * corner);
       }
     }
   }

@@ -1,7 +1,7 @@
 #pragma once
 // The scene renderer: the posed glTF model (GPU skinning, PBR), a floor grid, the key light's
-// shadows, fading trails and a sensor-axes gizmo. It draws into whatever framebuffer is bound
-// (a RenderTarget, headless or under a window), so window and EGL share every pixel of it.
+// shadows, fading trails and a sensor-axes gizmo. It draws into a RenderTarget, headless or
+// under a window (which shows the resolved target), so window and EGL share every pixel of it.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -93,13 +93,13 @@ class Renderer {
   Programs loadPrograms() const;
   void drawModel(const FrameScene& scene, const ShaderProgram& program, const glm::mat4& clip_from_world, bool depth_only);
   void drawShadowMap(const FrameScene& scene, const glm::mat4& light_clip_from_world);
-  // Appends points whose hull holds the posed figure (GpuPrimitive::joint_boxes); false where
-  // no such bound exists.
+  // Appends points whose hull holds the posed figure (GpuPrimitive::skin_bounds, rigid meshes'
+  // boxes); false where no such bound exists.
   bool addFigureBounds(const FrameScene& scene, std::vector<glm::vec3>& points_world) const;
   void drawRibbons(const FrameScene& scene, const glm::mat4& clip_from_world);
-  // The whole floor unshadowed (the cached background), only where the light's box meets it
-  // with its shadow (over that background), or the whole of it shadowed and depth-tested
-  // (seen from below, where it hides the figure).
+  // The whole floor unshadowed (the cached background), only where the figure's shadow can
+  // fall with its shadow (over that background; shadow_footprint.hpp), or the whole of it
+  // shadowed and depth-tested (seen from below, where it hides the figure).
   enum class FloorPass { kBackground, kShadowFootprint, kDepthTested };
   // The key light's shadow map: its box, and the casters it was fitted to (each point with
   // its flesh margin, x and y in the light's view) for the floor's shadow footprint.
