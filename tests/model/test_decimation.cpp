@@ -61,7 +61,8 @@ TEST_CASE("decimate: a sphere keeps its shape and topology with far fewer triang
   model::DecimationParams params;
   params.max_error_m = 0.001;
   params.max_edge_m = 0.05;
-  const model::TriangleMesh output = model::decimate(input, params);
+  const model::DecimatedMesh decimated = model::decimate(input, params);
+  const model::TriangleMesh& output = decimated.mesh;
   INFO("triangles " << input.triangles.size() << " -> " << output.triangles.size());
   // A sphere bends both ways, the hardest case (3,708 -> 2,364 at this bound when written).
   CHECK(output.triangles.size() < input.triangles.size() * 3 / 4);
@@ -85,6 +86,13 @@ TEST_CASE("decimate: a sphere keeps its shape and topology with far fewer triang
   }
   CHECK(foreign == 0);
   CHECK(out_of_order == 0);
+  // ... and says which: the source index of each.
+  REQUIRE(decimated.source_vertex.size() == output.positions_m.size());
+  int misnamed = 0;
+  for (std::size_t v = 0; v < output.positions_m.size(); ++v) {
+    misnamed += input.positions_m[decimated.source_vertex[v]] != output.positions_m[v];
+  }
+  CHECK(misnamed == 0);
 
   // Faces: outward (the sphere's normal on their front) and, at their centroids and edge
   // midpoints, within the error bound of the sphere (plus the input's own chord error,
@@ -103,7 +111,7 @@ TEST_CASE("decimate: a sphere keeps its shape and topology with far fewer triang
   CHECK(longestEdge_m(output) <= params.max_edge_m);
 
   // Deterministic.
-  checkSameMesh(model::decimate(input, params), output);
+  checkSameMesh(model::decimate(input, params).mesh, output);
 }
 
 TEST_CASE("decimate: vertices the caller keeps stay, edges it refuses are never made") {
@@ -114,7 +122,7 @@ TEST_CASE("decimate: vertices the caller keeps stay, edges it refuses are never 
 
   // Keep the upper half: every vertex with y > 0 survives.
   params.may_remove = [&](std::uint32_t v) { return input.positions_m[v].y <= 0.0; };
-  const model::TriangleMesh half = model::decimate(input, params);
+  const model::TriangleMesh half = model::decimate(input, params).mesh;
   checkClosedSphereTopology(half);
   std::set<std::tuple<double, double, double>> kept;
   for (const auto& p : half.positions_m) kept.insert({p.x, p.y, p.z});
@@ -134,7 +142,7 @@ TEST_CASE("decimate: vertices the caller keeps stay, edges it refuses are never 
   params.may_join = [&](std::uint32_t a, std::uint32_t b) {
     return (input.positions_m[a].y > 0.0) == (input.positions_m[b].y > 0.0);
   };
-  const model::TriangleMesh split = model::decimate(input, params);
+  const model::TriangleMesh split = model::decimate(input, params).mesh;
   checkClosedSphereTopology(split);
   CHECK(split.triangles.size() < input.triangles.size() * 3 / 4);
   std::set<std::pair<std::tuple<double, double, double>, std::tuple<double, double, double>>> input_edges;
@@ -154,8 +162,8 @@ TEST_CASE("decimate: vertices the caller keeps stay, edges it refuses are never 
   // Refusing every join leaves the mesh as it was; so does a zero error bound on a surface
   // curved everywhere.
   params.may_join = [](std::uint32_t, std::uint32_t) { return false; };
-  checkSameMesh(model::decimate(input, params), input);
+  checkSameMesh(model::decimate(input, params).mesh, input);
   params.may_join = nullptr;
   params.max_error_m = 0.0;
-  checkSameMesh(model::decimate(input, params), input);
+  checkSameMesh(model::decimate(input, params).mesh, input);
 }

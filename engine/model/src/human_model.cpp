@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "armtracker/model/body_shape.hpp"
 #include "armtracker/model/mesh_decimation.hpp"
@@ -59,13 +60,20 @@ constexpr double kSimplifyEdgePerHeight = 0.06 / 1.75;
 constexpr float kRigidWeight = 0.995f;
 constexpr float kMaxWeightStep = 0.5f;
 
-TriangleMesh simplified(const TriangleMesh& surface, const BodyShape& shape, const std::vector<double>& falloff_m,
-                        double height_m) {
+// The surface with each vertex's skin influences (skin_weights.hpp).
+struct SkinnedSurface {
+  TriangleMesh mesh;
+  std::vector<VertexInfluences> influences;
+};
+
+SkinnedSurface simplified(const TriangleMesh& surface, const BodyShape& shape, const std::vector<double>& falloff_m,
+                          double height_m) {
+  std::vector<VertexInfluences> influences(surface.positions_m.size());
   std::vector<std::array<float, kJointCount>> weights(surface.positions_m.size());
   std::vector<bool> locked(weights.size());
   const double narrowest_m = *std::min_element(falloff_m.begin(), falloff_m.end());
   for (std::size_t v = 0; v < weights.size(); ++v) {
-    const VertexInfluences inf = skinInfluences(shape.jointDistances(surface.positions_m[v]), falloff_m);
+    const VertexInfluences& inf = influences[v] = skinInfluences(shape.jointDistances(surface.positions_m[v]), falloff_m);
     weights[v].fill(0.0f);
     bool wide_blend = false;
     for (int s = 0; s < 4; ++s) {
@@ -83,7 +91,11 @@ TriangleMesh simplified(const TriangleMesh& surface, const BodyShape& shape, con
     for (int j = 0; j < kJointCount; ++j) step += std::abs(weights[a][j] - weights[b][j]);
     return step <= kMaxWeightStep;
   };
-  return decimate(surface, params);
+  DecimatedMesh decimated = decimate(surface, params);
+  SkinnedSurface out{std::move(decimated.mesh), {}};
+  out.influences.reserve(decimated.source_vertex.size());
+  for (std::uint32_t v : decimated.source_vertex) out.influences.push_back(influences[v]);
+  return out;
 }
 
 std::string shortest(double value) {
@@ -126,10 +138,11 @@ assets::Model makeHumanModel(const HumanParams& params) {
   const Skeleton skeleton = buildSkeleton(body);
   const BodyShape shape = buildBodyShape(body, skeleton);
   const std::vector<double> falloff_m = weightFalloffs(body);
-  const TriangleMesh surface = simplified(
+  SkinnedSurface skinned = simplified(
       polygonise([&](const glm::dvec3& p) { return shape.field(p); }, gridFor(shape, kGridStepPerHeight * body.height_m),
                  kNewtonSteps),
       shape, falloff_m, body.height_m);
+  const TriangleMesh& surface = skinned.mesh;
 
   assets::Model model;
   model.name = "armtracker human";
@@ -162,13 +175,12 @@ assets::Model makeHumanModel(const HumanParams& params) {
   model.skins.push_back(skin);
   model.scene_roots = {0, 1};
 
-  // Per-vertex skin, then the surface cut along the line where kTrackedBorder of a vertex
-  // follows the tracked arm: the body on one side, the tracked arm on the other.
+  // The surface cut along the line where kTrackedBorder of a vertex follows the tracked arm:
+  // the body on one side, the tracked arm on the other.
+  std::vector<VertexInfluences>& influences = skinned.influences;
   const std::size_t vertex_count = surface.positions_m.size();
-  std::vector<VertexInfluences> influences(vertex_count);
   std::vector<double> tracked_weight(vertex_count, 0.0);
   for (std::size_t v = 0; v < vertex_count; ++v) {
-    influences[v] = skinInfluences(shape.jointDistances(surface.positions_m[v]), falloff_m);
     for (int s = 0; s < 4; ++s) {
       if (isTrackedArm(influences[v].joint[s])) tracked_weight[v] += influences[v].weight[s];
     }

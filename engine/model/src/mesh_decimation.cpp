@@ -91,7 +91,7 @@ class Decimator {
     }
   }
 
-  TriangleMesh run() {
+  DecimatedMesh run() {
     const double max_cost = params_.max_error_m * params_.max_error_m;
     while (!heap_.empty()) {
       const Candidate c = heap_.top();
@@ -189,18 +189,19 @@ class Decimator {
     }
   }
 
-  TriangleMesh compact() const {
-    TriangleMesh out;
+  DecimatedMesh compact() const {
+    DecimatedMesh out;
     std::vector<std::uint32_t> index(positions_.size(), 0);
     for (std::uint32_t v = 0; v < positions_.size(); ++v) {
       if (!vertex_alive_[v]) continue;
-      index[v] = static_cast<std::uint32_t>(out.positions_m.size());
-      out.positions_m.push_back(positions_[v]);
+      index[v] = static_cast<std::uint32_t>(out.mesh.positions_m.size());
+      out.mesh.positions_m.push_back(positions_[v]);
+      out.source_vertex.push_back(v);
     }
     for (std::uint32_t t = 0; t < triangles_.size(); ++t) {
       if (!triangle_alive_[t]) continue;
       const auto& tri = triangles_[t];
-      out.triangles.push_back({index[tri[0]], index[tri[1]], index[tri[2]]});
+      out.mesh.triangles.push_back({index[tri[0]], index[tri[1]], index[tri[2]]});
     }
     return out;
   }
@@ -217,7 +218,7 @@ class Decimator {
 
 }  // namespace
 
-TriangleMesh decimate(const TriangleMesh& mesh, const DecimationParams& params) {
+DecimatedMesh decimate(const TriangleMesh& mesh, const DecimationParams& params) {
   return Decimator(mesh, params).run();
 }
 

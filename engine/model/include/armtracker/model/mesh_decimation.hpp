@@ -32,8 +32,13 @@ struct DecimationParams {
   std::function<bool(std::uint32_t, std::uint32_t)> may_join;
 };
 
+struct DecimatedMesh {
+  TriangleMesh mesh;
+  std::vector<std::uint32_t> source_vertex;  // per vertex of `mesh`, its index in the input
+};
+
 // Vertices keep their relative order; the result's triangles are the survivors in their
 // original order.
-TriangleMesh decimate(const TriangleMesh& mesh, const DecimationParams& params);
+DecimatedMesh decimate(const TriangleMesh& mesh, const DecimationParams& params);
 
 }  // namespace armtracker::model
