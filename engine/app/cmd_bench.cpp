@@ -93,13 +93,17 @@ int benchBroad(const Args& args) {
 }  // namespace
 
 int runBench(const std::vector<std::string>& words) {
-  const Args args(words, {"--filter", "--params", "--upper-arm", "--forearm", "--side", "--init"}, {});
+  const Args args(words, {"--filter", "--params", "--upper-arm", "--forearm", "--side", "--init", "--lever-arm", "--seeds"},
+                  {});
   if (args.helpRequested()) {
     printUsage("bench", true);
     return 0;
   }
   if (args.positional().empty()) throw UsageError("which benchmark? expected 'broad DIR' or 'arm'");
-  if (args.positional()[0] == "broad") return benchBroad(args);
+  if (args.positional()[0] == "broad") {
+    if (args.has("--seeds")) throw UsageError("--seeds goes with bench arm");
+    return benchBroad(args);
+  }
   if (args.positional()[0] == "arm") {
     if (args.positional().size() != 1) throw UsageError("bench arm takes no directory");
     return runBenchArm(args);

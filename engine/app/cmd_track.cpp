@@ -1,6 +1,7 @@
 // armtracker track / evaluate / bench arm: whole-arm tracking from recordings, and its
 // accuracy against a recording's truth.
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <map>
@@ -148,16 +149,22 @@ int runEvaluate(const std::vector<std::string>& words) {
 }
 
 int runBenchArm(const Args& args) {
-  // The fixed suite: every motion × speed × 2 seeds, 20 s each (72 trials, like the paper's
-  // 60 samples of everyday and extreme motions).
-  constexpr unsigned kSeeds[] = {1, 2};
+  // The fixed suite: every motion × speed × seeds 1..N, 20 s each; N = 2 gives 72 trials, like
+  // the paper's 60 samples of everyday and extreme motions. More seeds, more mounting draws.
+  const double seeds_value = args.number("--seeds", 2.0);
+  if (!(seeds_value >= 1.0 && seeds_value <= 100.0 && seeds_value == std::floor(seeds_value))) {
+    throw UsageError("--seeds: expected a whole number in [1, 100]");
+  }
+  const auto seed_count = static_cast<unsigned>(seeds_value);
   constexpr double kTrialSeconds = 20.0;
   ArmTrackingParams params = trackingParamsFromArgs(args);
   std::vector<std::string> names = args.values("--filter");
   if (names.empty()) names = {"robust", "paper"};
-  std::printf("arm suite: %zu motions x 3 speeds x %zu seeds, %.0f s each, right arm l_u = %.2f m, l_f = %.2f m\n",
-              sim::kAllMotions.size(), std::size(kSeeds), kTrialSeconds, params.geometry.upper_arm_length_m,
-              params.geometry.forearm_length_m);
+  std::printf("arm suite: %zu motions x 3 speeds x %u seeds, %.0f s each, %s arm l_u = %.2f m, l_f = %.2f m, "
+              "lever-arm alignment %s\n",
+              sim::kAllMotions.size(), seed_count, kTrialSeconds,
+              params.geometry.side == ArmSide::kRight ? "right" : "left", params.geometry.upper_arm_length_m,
+              params.geometry.forearm_length_m, params.lever_arm_alignment ? "on" : "off");
   for (const auto& name : names) {
     params.filter_name = name;
     std::map<std::string, std::pair<ArmErrors, int>> by_motion, by_speed;
@@ -171,7 +178,7 @@ int runBenchArm(const Args& args) {
     };
     for (const auto motion : sim::kAllMotions) {
       for (const auto speed : sim::kAllSpeeds) {
-        for (const unsigned seed : kSeeds) {
+        for (unsigned seed = 1; seed <= seed_count; ++seed) {
           sim::MotionSpec spec;
           spec.motion = motion;
           spec.speed = speed;

@@ -27,11 +27,13 @@ const std::vector<Command>& commands() {
       {"bench", "accuracy and speed benchmarks (bench broad DIR)",
        "usage: armtracker bench broad DIR [--filter NAME]... [--params FILE]\n"
        "       armtracker bench arm [--filter NAME]... [--params FILE] [--upper-arm M] [--forearm M]\n"
+       "                            [--side right|left] [--lever-arm on|off] [--seeds N]\n"
        "\n"
        "Runs each filter (default: robust, paper, madgwick) over every trial CSV in DIR (the\n"
        "BROAD benchmark, Laidig et al. 2021) and prints per-trial and mean total / heading /\n"
        "inclination RMSE in degrees over the movement phases, and the time per sample.\n"
-       "bench arm tracks the fixed simulated suite (every motion x speed x 2 seeds, 20 s each) with\n"
+       "bench arm tracks the fixed simulated suite (every motion x speed x seeds 1..N, default N = 2,\n"
+       "20 s each) with\n"
        "each filter (default: robust, paper) and prints elbow / wrist RMSE (cm), upper-arm and\n"
        "elbow-angle RMSE (deg) per motion, per speed and overall, beside the paper's 4 / 10 cm.\n"
        "\n",
@@ -50,13 +52,15 @@ const std::vector<Command>& commands() {
        runSimulate},
       {"track", "track the whole arm (filter + elbow angle + eqs. 5-8) over a recording",
        "usage: armtracker track --in REC.csv --out ARM.csv [--upper-arm M] [--forearm M]\n"
-       "                        [--side right|left] [--init tpose|accmag] [--filter NAME] [--params FILE]\n"
+       "                        [--side right|left] [--init tpose|accmag] [--lever-arm on|off]\n"
+       "                        [--filter NAME] [--params FILE]\n"
        "       armtracker track --device PATH [--seconds S] [--protocol link|um7] --out ARM.csv [options]\n"
        "\n"
        "Writes t,q_w,q_x,q_y,q_z,elbow_deg,elbow_x,elbow_y,elbow_z,wrist_x,wrist_y,wrist_z: metres,\n"
        "shoulder at the origin, in the paper's frame G (--init tpose, default: the arm's frame in\n"
-       "the initial still T-pose; its first 2.5 s calibrate the IMU's tilt on the arm) or ENU\n"
-       "(--init accmag). The elbow angle is elbow_deg when the recording has it, else pot_raw with\n"
+       "the initial still T-pose; its first 2.5 s calibrate the IMU's tilt on the arm, and with\n"
+       "--lever-arm on, the default, the accelerometer's lever arm over the whole recording its\n"
+       "turn about the vertical, as far as the motion shows it) or ENU (--init accmag). The elbow angle is elbow_deg when the recording has it, else pot_raw with\n"
        "the potentiometer calibration. Defaults: right arm, 0.30 m, 0.25 m, filter robust.\n"
        "With --device it tracks live from a serial port (the tracker's dongle, or virtual-device) for S\n"
        "seconds (default 10) without a window, writes the samples after the T-pose window, and prints\n"

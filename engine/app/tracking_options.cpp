@@ -7,7 +7,7 @@
 
 namespace armtracker::cli {
 
-const std::vector<std::string> kTrackingOptions = {"--upper-arm", "--forearm", "--side", "--init", "--filter", "--params"};
+const std::vector<std::string> kTrackingOptions = {"--upper-arm", "--forearm", "--side", "--init", "--lever-arm", "--filter", "--params"};
 
 ArmTrackingParams trackingParamsFromArgs(const Args& args) {
   ArmTrackingParams p;
@@ -19,6 +19,9 @@ ArmTrackingParams trackingParamsFromArgs(const Args& args) {
   const std::string init = args.value("--init").value_or("tpose");
   if (init != "tpose" && init != "accmag") throw UsageError("--init: '" + init + "', expected tpose or accmag");
   p.init = init == "tpose" ? InitMode::kTPose : InitMode::kAccMag;
+  const std::string lever = args.value("--lever-arm").value_or("on");
+  if (lever != "on" && lever != "off") throw UsageError("--lever-arm: '" + lever + "', expected on or off");
+  p.lever_arm_alignment = lever == "on";
   p.filter_name = filterNameFromArgs(args);
   p.filters = filterConfigFromArgs(args);
   try {

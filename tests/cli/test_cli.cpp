@@ -197,6 +197,9 @@ TEST_CASE("cli: track and evaluate refuse recordings they cannot use") {
   CHECK(no_truth.output.find("no truth columns") != std::string::npos);
   const Result bad_side = run("track --in " + imu_only.string() + " --out x.csv --side middle");
   CHECK(bad_side.status == 2);
+  const Result bad_lever = run("track --in " + imu_only.string() + " --out x.csv --lever-arm maybe");
+  CHECK(bad_lever.status == 2);
+  CHECK(bad_lever.output.find("--lever-arm: 'maybe', expected on or off") != std::string::npos);
 }
 
 TEST_CASE("cli: bench arm prints the suite's errors beside the paper's") {
@@ -207,4 +210,27 @@ TEST_CASE("cli: bench arm prints the suite's errors beside the paper's") {
   CHECK(r.output.find("speed rapid") != std::string::npos);
   CHECK(r.output.find("all trials") != std::string::npos);
   CHECK(r.output.find("paper's reported RMSE") != std::string::npos);
+  CHECK(r.output.find("lever-arm alignment on") != std::string::npos);
+  const Result bad_seeds = run("bench arm --seeds 0");
+  CHECK(bad_seeds.status == 2);
+  CHECK(bad_seeds.output.find("--seeds: expected a whole number in [1, 100]") != std::string::npos);
+}
+
+TEST_CASE("cli: --lever-arm off tracks with the T-pose alignment alone, and differs from on") {
+  TempDir dir;
+  const fs::path rec = dir / "rec.csv";
+  REQUIRE(run("simulate --motion reach_up --speed rapid --seconds 10 --seed 1 --out " + rec.string()).status == 0);
+  const fs::path on = dir / "on.csv", off = dir / "off.csv";
+  REQUIRE(run("track --in " + rec.string() + " --out " + on.string()).status == 0);
+  REQUIRE(run("track --in " + rec.string() + " --lever-arm off --out " + off.string()).status == 0);
+  std::ifstream a(on), b(off);
+  std::string line_a, line_b;
+  int differing = 0, rows = 0;
+  while (std::getline(a, line_a) && std::getline(b, line_b)) {
+    ++rows;
+    differing += line_a != line_b ? 1 : 0;
+  }
+  CHECK(rows == 1 + 1001);  // the header, then 10 s at 100 Hz and the sample at t = 0
+  // The T-pose row is the identity either way; the motion after it is turned by the fit.
+  CHECK(differing > 900);
 }

@@ -275,18 +275,26 @@ TEST_CASE("sim: uniform rotation about the shoulder shows the centripetal term t
   sim::SensorModelParams params = sim::SensorModelParams::ideal();
   params.imu_lever_fraction = 0.6;
   const double lever_m = 0.6 * g.upper_arm_length_m;
-  for (const Vector3d& rate_G_rad_s : {Vector3d(0, 0, 1.0), Vector3d(0, 0, -3.0), Vector3d(0, 2.0, 0)}) {
-    CAPTURE(rate_G_rad_s.transpose());
-    const sim::ArmTrajectory trajectory = sim::ArmTrajectory::uniformRotation(rate_G_rad_s, 0.0);
-    const std::vector<sim::SimSample> samples = sim::simulate(trajectory, params, g, 3.0, 3);
-    for (const sim::SimSample& sample : samples) {
-      const Vector3d gravity_part = sample.truth.q_G_from_imu.conjugate() * Vector3d(0, 0, kStandardGravityMps2);
-      const Vector3d motion_part = sample.imu.accel_sensor_mps2 - gravity_part;
-      // −|ω|² r along the upper arm (+x): toward the shoulder. Difference quotient with
-      // h = 1e-3 s: truncation h²/12·|ω|⁴·r ≤ 2e-6 m/s².
-      const Vector3d expected(-rate_G_rad_s.squaredNorm() * lever_m, 0, 0);
-      CHECK((motion_part - expected).norm() < 1e-5);
-      CHECK((sample.imu.gyro_sensor_rad_s - rate_G_rad_s).norm() < 1e-8);
+  // On the bone axis, then on the skin: the case normal z_IMU (= the bone's z, no mounting
+  // error in ideal()) carries the radial offset.
+  for (const double radial_m : {0.0, 0.045}) {
+    params.imu_radial_offset_m = radial_m;
+    const Vector3d lever_sensor_m(lever_m, 0.0, radial_m);
+    for (const Vector3d& rate_G_rad_s : {Vector3d(0, 0, 1.0), Vector3d(0, 0, -3.0), Vector3d(0, 2.0, 0)}) {
+      CAPTURE(radial_m);
+      CAPTURE(rate_G_rad_s.transpose());
+      const sim::ArmTrajectory trajectory = sim::ArmTrajectory::uniformRotation(rate_G_rad_s, 0.0);
+      const std::vector<sim::SimSample> samples = sim::simulate(trajectory, params, g, 3.0, 3);
+      for (const sim::SimSample& sample : samples) {
+        const Vector3d gravity_part = sample.truth.q_G_from_imu.conjugate() * Vector3d(0, 0, kStandardGravityMps2);
+        const Vector3d motion_part = sample.imu.accel_sensor_mps2 - gravity_part;
+        // ω × (ω × r): −|ω|² times r's part across ω, toward the axis through the shoulder
+        // (the rotation keeps its own axis, so ω is the same in G and in the sensor frame).
+        // Difference quotient with h = 1e-3 s: truncation h²/12·|ω|⁴·|r| ≤ 2e-6 m/s².
+        const Vector3d expected = rate_G_rad_s.cross(rate_G_rad_s.cross(lever_sensor_m));
+        CHECK((motion_part - expected).norm() < 1e-5);
+        CHECK((sample.imu.gyro_sensor_rad_s - rate_G_rad_s).norm() < 1e-8);
+      }
     }
   }
 }

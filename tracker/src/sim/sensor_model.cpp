@@ -97,6 +97,8 @@ void SensorModelParams::validate() const {
   checkPositive("rate_hz", rate_hz, 1e4, "Hz");
   checkRange("mounting_error_deg", mounting_error_deg, 0.0, 45.0, "deg");
   checkRange("imu_lever_fraction", imu_lever_fraction, 0.0, 1.0, "");
+  checkRange("imu_radial_offset_m", imu_radial_offset_m, 0.0, 0.2, "m");
+  checkRange("imu_contact_angle_deg", imu_contact_angle_deg, 0.0, 45.0, "deg");
   checkRange("gyro_noise_density_deg_s_rthz", gyro_noise_density_deg_s_rthz, 0.0, 1.0, "deg/s/sqrt(Hz)");
   checkRange("gyro_bias_random_walk_deg_s_rts", gyro_bias_random_walk_deg_s_rts, 0.0, 1.0, "deg/s/sqrt(s)");
   checkRange("gyro_turn_on_bias_deg_s", gyro_turn_on_bias_deg_s, 0.0, 50.0, "deg/s");
@@ -142,6 +144,7 @@ void SensorModelParams::validate() const {
 SensorModelParams SensorModelParams::ideal() {
   SensorModelParams params;
   params.mounting_error_deg = 0.0;
+  params.imu_contact_angle_deg = 0.0;
   params.gyro_noise_density_deg_s_rthz = 0.0;
   params.gyro_bias_random_walk_deg_s_rts = 0.0;
   params.gyro_turn_on_bias_deg_s = 0.0;
@@ -241,9 +244,19 @@ std::vector<SimSample> simulate(const ArmTrajectory& trajectory, const SensorMod
       params.mag_field_ut * Eigen::Vector3d(-std::sin(heading_rad) * std::cos(dip_rad),
                                             std::cos(heading_rad) * std::cos(dip_rad), -std::sin(dip_rad));
 
+  // The case's position: along the bone, then out from it where its normal z_IMU points
+  // (that normal's part across the bone), rocked about the bone by the contact angle. The
+  // contact angle has its own stream, so that it left every other draw of a seed unchanged.
   const double axis_sign = geometry.side == ArmSide::kRight ? 1.0 : -1.0;
-  const Eigen::Vector3d lever_upperarm_m(axis_sign * params.imu_lever_fraction * geometry.upper_arm_length_m, 0.0,
-                                         0.0);
+  Draws contact_draws(seed ^ 0x5bd1e995u);
+  const double contact_rad = params.imu_contact_angle_deg * kRadPerDeg * contact_draws.uniform();
+  const Eigen::Vector3d normal_upperarm = q_upperarm_from_imu * Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d radial_upperarm(0.0, normal_upperarm.y(), normal_upperarm.z());
+  radial_upperarm = radial_upperarm.norm() > 0.0 ? Eigen::Vector3d(radial_upperarm.normalized()) : Eigen::Vector3d::UnitZ();
+  radial_upperarm = Eigen::AngleAxisd(contact_rad, Eigen::Vector3d::UnitX()) * radial_upperarm;
+  const Eigen::Vector3d lever_upperarm_m =
+      Eigen::Vector3d(axis_sign * params.imu_lever_fraction * geometry.upper_arm_length_m, 0.0, 0.0) +
+      params.imu_radial_offset_m * radial_upperarm;
 
   const auto count = static_cast<std::size_t>(std::floor(duration_s * params.rate_hz + 1e-9)) + 1;
   std::vector<SimSample> samples;

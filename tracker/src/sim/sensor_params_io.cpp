@@ -17,6 +17,8 @@ std::map<std::string, double*, std::less<>> numericFields(SensorModelParams& p) 
       {"rate_hz", &p.rate_hz},
       {"mounting_error_deg", &p.mounting_error_deg},
       {"imu_lever_fraction", &p.imu_lever_fraction},
+      {"imu_radial_offset_m", &p.imu_radial_offset_m},
+      {"imu_contact_angle_deg", &p.imu_contact_angle_deg},
       {"gyro_noise_density_deg_s_rthz", &p.gyro_noise_density_deg_s_rthz},
       {"gyro_bias_random_walk_deg_s_rts", &p.gyro_bias_random_walk_deg_s_rts},
       {"gyro_turn_on_bias_deg_s", &p.gyro_turn_on_bias_deg_s},

@@ -12,6 +12,7 @@ namespace armtracker {
 void ArmTrackingParams::validate() const {
   geometry.validate();
   requireInRange("tpose_alignment_s", tpose_alignment_s, 0.0, 60.0);
+  lever_arm.validate();
   if (!(pot.rad_per_count != 0.0) || !std::isfinite(pot.rad_per_count) || !std::isfinite(pot.offset_counts)) {
     throw std::invalid_argument("pot: the potentiometer calibration is not set (rad_per_count = 0)");
   }
@@ -19,18 +20,38 @@ void ArmTrackingParams::validate() const {
 
 namespace {
 
-// q_arm_from_imu from the mean specific force of the still T-pose: the rotation that turns
-// the measured "up" onto the arm frame's +z by the shortest arc (the tilt part of the
-// mounting; its part about the vertical is not observable in one still pose).
-Eigen::Quaterniond tiltAlignment(const io::ArmRecording& recording, double window_s) {
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+// The still T-pose's means: specific force and gyro (its bias), over the window.
+struct TPoseMeans {
+  Eigen::Vector3d accel_mps2 = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gyro_rad_s = Eigen::Vector3d::Zero();
+};
+
+TPoseMeans tposeMeans(const io::ArmRecording& recording, double window_s) {
+  TPoseMeans means;
+  std::size_t accel_count = 0, gyro_count = 0;
   const double t0 = recording.samples.empty() ? 0.0 : recording.samples.front().t_s;
   for (const ImuSample& s : recording.samples) {
     if (s.t_s - t0 > window_s) break;
-    if (s.accel_sensor_mps2.allFinite()) sum += s.accel_sensor_mps2;
+    if (s.accel_sensor_mps2.allFinite()) {
+      means.accel_mps2 += s.accel_sensor_mps2;
+      ++accel_count;
+    }
+    if (s.gyro_sensor_rad_s.allFinite()) {
+      means.gyro_rad_s += s.gyro_sensor_rad_s;
+      ++gyro_count;
+    }
   }
-  if (!(sum.norm() > 0.0)) return Eigen::Quaterniond::Identity();
-  return so3::fromTwoVectors(sum.normalized(), Eigen::Vector3d::UnitZ());
+  if (accel_count > 0) means.accel_mps2 /= static_cast<double>(accel_count);
+  if (gyro_count > 0) means.gyro_rad_s /= static_cast<double>(gyro_count);
+  return means;
+}
+
+// q_arm_from_imu from the mean specific force of the still T-pose: the rotation that turns
+// the measured "up" onto the arm frame's +z by the shortest arc (the tilt part of the
+// mounting; its part about the vertical is not observable in one still pose).
+Eigen::Quaterniond tiltAlignment(const TPoseMeans& means) {
+  if (!(means.accel_mps2.norm() > 0.0)) return Eigen::Quaterniond::Identity();
+  return so3::fromTwoVectors(means.accel_mps2.normalized(), Eigen::Vector3d::UnitZ());
 }
 
 }  // namespace
@@ -57,23 +78,40 @@ ArmTrack trackRecording(const io::ArmRecording& recording, const ArmTrackingPara
   config.setInitMode(InitMode::kAccMag);
   auto filter = makeFilter(params.filter_name, config);
   const bool tpose = params.init == InitMode::kTPose;
-  const Eigen::Quaterniond m_arm_from_imu =
-      tpose && params.tpose_alignment_s > 0.0 ? tiltAlignment(recording, params.tpose_alignment_s) : Eigen::Quaterniond::Identity();
+  const bool align = tpose && params.tpose_alignment_s > 0.0;
+  const TPoseMeans means = align ? tposeMeans(recording, params.tpose_alignment_s) : TPoseMeans{};
+  Eigen::Quaterniond m_arm_from_imu = align ? tiltAlignment(means) : Eigen::Quaterniond::Identity();
   const std::size_t n = recording.samples.size();
+  std::vector<ImuSample> samples;
+  samples.reserve(n);
   std::vector<Eigen::Quaterniond> q_enu_from_imu;
   q_enu_from_imu.reserve(n);
   Eigen::Quaterniond q_imu_tpose_from_enu = Eigen::Quaterniond::Identity();
+  std::size_t tpose_end = 0;
   bool reference_set = !tpose;
   const double t0 = n > 0 ? recording.samples.front().t_s : 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    filter->update(calibratedSample(recording.samples[i], params));
+    samples.push_back(calibratedSample(recording.samples[i], params));
+    filter->update(samples.back());
     q_enu_from_imu.push_back(filter->orientation());
     if (!reference_set && (recording.samples[i].t_s - t0 >= params.tpose_alignment_s || i + 1 == n)) {
       q_imu_tpose_from_enu = filter->orientation().conjugate();
+      tpose_end = i + 1;
       reference_set = true;
     }
   }
   ArmTrack track;
+  if (align && params.lever_arm_alignment) {
+    // The mounting's turn about the vertical, from the motion that followed (lever_arm.hpp).
+    track.lever_arm = calibration::fitLeverArm(samples, q_enu_from_imu, tpose_end, means.gyro_rad_s,
+                                               means.accel_mps2.norm(), m_arm_from_imu, params.geometry,
+                                               params.lever_arm);
+    if (track.lever_arm->valid) {
+      m_arm_from_imu =
+          Eigen::Quaterniond(Eigen::AngleAxisd(-track.lever_arm->yaw_applied_rad, Eigen::Vector3d::UnitZ())) *
+          m_arm_from_imu;
+    }
+  }
   track.t_s.reserve(n);
   track.q_G_from_upperarm.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {

@@ -45,6 +45,15 @@ struct SensorModelParams {
   // IMU position along the upper arm from the shoulder, as a fraction of l_u (the
   // accelerometer's lever arm). Default 0.6 (mid upper arm). Range [0, 1].
   double imu_lever_fraction = 0.6;
+  // The case sits on the skin, not on the bone: its centre is this far out from the humerus's
+  // axis, m, in the direction its z_IMU (the case normal; the paper aligns it with the hinge,
+  // so the case is on the lateral upper arm) points away from the bone. Default 0.045 (a
+  // mid-upper-arm radius of ~4 cm plus half the case). Range [0, 0.2].
+  double imu_radial_offset_m = 0.045;
+  // Where the case touches the arm differs from where its normal points: soft tissue and the
+  // case's curved bottom let it rock. The radial offset is turned about the bone axis by an
+  // angle uniform in ±this, degrees, per seed. Default 3. Range [0, 45].
+  double imu_contact_angle_deg = 3.0;
 
   // --- gyroscope ---
   // White rate noise density (angle random walk), °/s/√Hz; per-sample std = density·√rate_hz.
@@ -142,8 +151,9 @@ struct SensorModelParams {
   // Throws std::invalid_argument naming the field, its value and the valid range.
   void validate() const;
 
-  // Every error source off: noise, biases, scale, misalignment, quantisation, mounting, hard
-  // and soft iron, nonlinearity, tilt (saturation and clipping stay). For tests.
+  // Every error source off: noise, biases, scale, misalignment, quantisation, mounting and
+  // contact angle, hard and soft iron, nonlinearity, tilt (saturation, clipping and the
+  // case's geometry — lever fraction, radial offset — stay). For tests.
   static SensorModelParams ideal();
 };
 
@@ -164,7 +174,8 @@ struct SimSample {
 };
 
 // Samples at t = k / rate_hz for k = 0, 1, … while t ≤ duration_s. The trajectory's elbow angle
-// is the truth; the IMU sits at imu_lever_fraction·l_u along the upper arm. The seed draws the
+// is the truth; the IMU sits at imu_lever_fraction·l_u along the upper arm and
+// imu_radial_offset_m out from it. The seed draws the
 // sensor instance (mounting, turn-on biases, scale, misalignment, iron) and every noise sample
 // (std::mt19937): same seed → identical output. Validates params and geometry (throws
 // std::invalid_argument); duration_s must be finite and ≥ 0.

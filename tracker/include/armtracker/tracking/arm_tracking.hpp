@@ -7,6 +7,7 @@
 
 #include <optional>
 
+#include "armtracker/calibration/lever_arm.hpp"
 #include "armtracker/calibration/magnetometer.hpp"
 #include "armtracker/calibration/potentiometer.hpp"
 #include "armtracker/filter/filter_factory.hpp"
@@ -29,6 +30,11 @@ struct ArmTrackingParams {
   // IMU's tilt on the arm (a strap never sits exactly along the bone), which is removed so
   // that G is level with z up, as the paper's Fig. 1 draws it; 0 leaves the IMU frame as G.
   double tpose_alignment_s = 2.5;
+  // With the T-pose alignment: also turn G about its vertical so that x runs along the bone
+  // as the accelerometer's lever arm shows it over the whole recording (lever_arm.hpp), by
+  // as much as the fit's confidence allows. false keeps the T-pose's tilt alignment alone.
+  bool lever_arm_alignment = true;
+  calibration::LeverArmParams lever_arm{};
   // Sensor corrections the calibration wizard measured (calibration/profile.hpp), applied to
   // every sample before the filter: the gyro bias (rad/s, sensor frame) is subtracted, the
   // magnetometer's hard and soft iron removed. Unset (default): the readings go in as they are.
@@ -43,6 +49,8 @@ struct ArmTrack {
   std::vector<double> elbow_rad;
   std::vector<Eigen::Vector3d> elbow_G_m;
   std::vector<Eigen::Vector3d> wrist_G_m;
+  // The lever-arm fit, when the alignment asked for one.
+  std::optional<calibration::LeverArmFit> lever_arm;
 };
 
 // The sample with params' sensor corrections applied (the same sample when none is set).

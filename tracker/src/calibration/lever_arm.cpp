@@ -1,0 +1,171 @@
+#include "armtracker/calibration/lever_arm.hpp"
+
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+#include "armtracker/filter/param_checks.hpp"
+
+namespace armtracker::calibration {
+
+void LeverArmParams::validate() const {
+  requireInRange("lever_arm.prior_yaw_std_rad", prior_yaw_std_rad, 0.0, kPi / 4, true);
+  requireInRange("lever_arm.systematic_accel_mps2", systematic_accel_mps2, 0.0, 10.0, true);
+  if (jackknife_blocks < 3 || jackknife_blocks > 100) {
+    throw std::invalid_argument("lever_arm.jackknife_blocks = " + std::to_string(jackknife_blocks) +
+                                ", expected a value in [3, 100]");
+  }
+  requireInRange("lever_arm.min_lever_fraction", min_lever_fraction, 0.0, 1.0);
+  requireInRange("lever_arm.max_lever_fraction", max_lever_fraction, min_lever_fraction, 2.0);
+}
+
+namespace {
+
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+Eigen::Matrix3d cross(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d m;
+  m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+  return m;
+}
+
+// Normal equations of f − Rᵀg = A r + b, unknowns (r, b).
+struct Normal {
+  Mat6 lhs = Mat6::Zero();
+  Vec6 rhs = Vec6::Zero();
+};
+
+// The bone axis of a fitted r, in the tilt-aligned frame: the direction in the plane of r
+// and the case normal z_IMU that is horizontal, with the lever's length along it.
+struct BoneAxis {
+  double yaw_rad = 0.0;
+  double along_m = 0.0;  // signed: positive when it points the way the side's +x does
+  Eigen::Vector3d horizontal_arm = Eigen::Vector3d::Zero();
+};
+
+std::optional<BoneAxis> boneAxis(const Eigen::Vector3d& lever_sensor_m, const Eigen::Quaterniond& q_arm_from_imu_tilt,
+                                 double side_sign) {
+  const Eigen::Vector3d r = q_arm_from_imu_tilt * lever_sensor_m;
+  const Eigen::Vector3d n = q_arm_from_imu_tilt * Eigen::Vector3d::UnitZ();
+  if (!(std::abs(n.z()) > 0.5)) return std::nullopt;  // z_IMU is not the hinge: not this mounting
+  const Eigen::Vector3d u = r - (r.z() / n.z()) * n;
+  BoneAxis axis;
+  axis.horizontal_arm = u;
+  axis.along_m = side_sign * u.x() >= 0.0 ? u.norm() : -u.norm();
+  axis.yaw_rad = std::atan2(side_sign * u.y(), side_sign * u.x());
+  return axis;
+}
+
+std::optional<Vec6> solve(const Normal& normal) {
+  const Eigen::LDLT<Mat6> ldlt(normal.lhs);
+  if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-12)) return std::nullopt;
+  Vec6 x = ldlt.solve(normal.rhs);
+  if (!x.allFinite()) return std::nullopt;
+  return x;
+}
+
+}  // namespace
+
+LeverArmFit fitLeverArm(std::span<const ImuSample> samples, std::span<const Eigen::Quaterniond> q_enu_from_imu,
+                        std::size_t first, const Eigen::Vector3d& gyro_bias_rad_s, double gravity_mps2,
+                        const Eigen::Quaterniond& q_arm_from_imu_tilt, const ArmGeometry& geometry,
+                        const LeverArmParams& params) {
+  params.validate();
+  LeverArmFit fit;
+  const auto refuse = [&fit](std::string why) {
+    fit.valid = false;
+    fit.refusal = std::move(why);
+    return fit;
+  };
+  if (q_enu_from_imu.size() != samples.size()) return refuse("one orientation per sample is needed");
+  const std::size_t end = samples.size() > 0 ? samples.size() - 1 : 0;
+  if (first >= end) return refuse("no samples after the T-pose");
+
+  // The design matrices, kept for the signal below; blocks of consecutive samples.
+  std::vector<Eigen::Matrix3d> design;
+  std::vector<Eigen::Vector3d> residual_force;
+  design.reserve(end - first);
+  residual_force.reserve(end - first);
+  const Eigen::Vector3d gravity_enu(0.0, 0.0, gravity_mps2);
+  for (std::size_t k = first; k < end; ++k) {
+    const ImuSample& s = samples[k];
+    const ImuSample& next = samples[k + 1];
+    const double dt_s = next.t_s - s.t_s;
+    if (!(dt_s > 0.0 && dt_s <= 0.1) || !s.gyro_sensor_rad_s.allFinite() || !next.gyro_sensor_rad_s.allFinite() ||
+        !s.accel_sensor_mps2.allFinite() || !q_enu_from_imu[k].coeffs().allFinite()) {
+      continue;
+    }
+    const Eigen::Vector3d rate = 0.5 * (s.gyro_sensor_rad_s + next.gyro_sensor_rad_s) - gyro_bias_rad_s;
+    const Eigen::Vector3d rate_dot = (next.gyro_sensor_rad_s - s.gyro_sensor_rad_s) / dt_s;
+    design.push_back(cross(rate_dot) + cross(rate) * cross(rate));
+    residual_force.push_back(s.accel_sensor_mps2 - q_enu_from_imu[k].conjugate() * gravity_enu);
+  }
+  fit.samples = design.size();
+  const std::size_t blocks = params.jackknife_blocks;
+  if (fit.samples < 10 * blocks) return refuse("too few samples after the T-pose");
+
+  std::vector<Normal> block(blocks);
+  for (std::size_t i = 0; i < design.size(); ++i) {
+    Eigen::Matrix<double, 3, 6> j;
+    j << design[i], Eigen::Matrix3d::Identity();
+    Normal& nb = block[i * blocks / design.size()];
+    nb.lhs.noalias() += j.transpose() * j;
+    nb.rhs.noalias() += j.transpose() * residual_force[i];
+  }
+  Normal all;
+  for (const Normal& nb : block) {
+    all.lhs += nb.lhs;
+    all.rhs += nb.rhs;
+  }
+  const double side_sign = geometry.side == ArmSide::kRight ? 1.0 : -1.0;
+  const std::optional<Vec6> x = solve(all);
+  if (!x) return refuse("the motion does not determine the lever arm (too little rotation)");
+  fit.lever_sensor_m = x->head<3>();
+  fit.accel_bias_sensor_mps2 = x->tail<3>();
+  const std::optional<BoneAxis> axis = boneAxis(fit.lever_sensor_m, q_arm_from_imu_tilt, side_sign);
+  if (!axis) return refuse("z_IMU is not near the T-pose's vertical: the case is not on the hinge axis");
+  fit.yaw_fit_rad = axis->yaw_rad;
+  const double lo = params.min_lever_fraction * geometry.upper_arm_length_m;
+  const double hi = params.max_lever_fraction * geometry.upper_arm_length_m;
+  if (!(axis->along_m >= lo && axis->along_m <= hi)) {
+    return refuse("the fitted lever along the bone, " + std::to_string(axis->along_m) + " m, is outside [" +
+                  std::to_string(lo) + ", " + std::to_string(hi) + "] m: not a rotation about a fixed shoulder");
+  }
+
+  // Jackknife: leave each block out in turn.
+  double mean = 0.0;
+  std::vector<double> leave_one_out;
+  for (const Normal& nb : block) {
+    Normal rest = all;
+    rest.lhs -= nb.lhs;
+    rest.rhs -= nb.rhs;
+    const std::optional<Vec6> xr = solve(rest);
+    const std::optional<BoneAxis> ar = xr ? boneAxis(xr->head<3>(), q_arm_from_imu_tilt, side_sign) : std::nullopt;
+    if (!ar) return refuse("a part of the recording alone does not determine the lever arm");
+    leave_one_out.push_back(ar->yaw_rad);
+    mean += ar->yaw_rad / static_cast<double>(blocks);
+  }
+  double jackknife_var = 0.0;
+  for (const double yaw : leave_one_out) jackknife_var += (yaw - mean) * (yaw - mean);
+  jackknife_var *= static_cast<double>(blocks - 1) / static_cast<double>(blocks);
+
+  // Signal: how much acceleration a yaw of the bone component of r about the vertical makes.
+  const Eigen::Vector3d up_sensor = q_arm_from_imu_tilt.conjugate() * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d bone_sensor = q_arm_from_imu_tilt.conjugate() * axis->horizontal_arm;
+  const Eigen::Vector3d d_lever = up_sensor.cross(bone_sensor);
+  double signal_sq = 0.0;
+  for (const Eigen::Matrix3d& a : design) signal_sq += (a * d_lever).squaredNorm();
+  fit.yaw_signal_mps2 = std::sqrt(signal_sq / static_cast<double>(design.size()));
+  if (!(fit.yaw_signal_mps2 > 0.0)) return refuse("the motion carries no lever signal");
+  const double systematic = params.systematic_accel_mps2 / fit.yaw_signal_mps2;
+  const double var = jackknife_var + systematic * systematic;
+  fit.yaw_std_rad = std::sqrt(var);
+  const double prior_var = params.prior_yaw_std_rad * params.prior_yaw_std_rad;
+  fit.yaw_applied_rad = prior_var / (prior_var + var) * fit.yaw_fit_rad;
+  fit.valid = true;
+  return fit;
+}
+
+}  // namespace armtracker::calibration
