@@ -64,7 +64,9 @@ bool consistent(const ArmState& s) {
 
 TEST_CASE("LiveArmTracker gives trackRecording's states once the T-pose window is over") {
   const io::ArmRecording recording = simulatedRecording(8.0, 3);
+  // Live tracking is causal: the batch run to match is the one without the lever-arm fit.
   ArmTrackingParams params;
+  params.lever_arm_alignment = false;
   const ArmTrack batch = trackRecording(recording, params);
   LiveArmTracker live(params);
   std::size_t initialising = 0;

@@ -96,7 +96,10 @@ TEST_CASE("ReplaySource: real-time pace, pause, seek and the end of the recordin
 
 TEST_CASE("Pipeline over a replay gives trackRecording's states, and a looping replay restarts the tracking") {
   const io::ArmRecording recording = recordingOf(4.0, 2);
-  const ArmTrack batch = trackRecording(recording, ArmTrackingParams{});
+  // Live tracking is causal: the batch run to match is the one without the lever-arm fit.
+  ArmTrackingParams causal;
+  causal.lever_arm_alignment = false;
+  const ArmTrack batch = trackRecording(recording, causal);
   auto control = std::make_shared<ReplayControl>();
   control->setSpeed(50.0);
   std::vector<ArmState> states;

@@ -139,6 +139,20 @@ TEST_CASE("lever arm: what is not a rotation about a fixed shoulder is refused, 
       CHECK(track.q_G_from_upperarm[i].isApprox(plain.q_G_from_upperarm[i], 1e-12));
     }
   }
+  SUBCASE("a sharp fit beyond max_yaw_rad (8°): the lever is not where the model puts it") {
+    const io::ArmRecording rec =
+        yawedRecording(spec(sim::Motion::kShoulderFlexion, sim::Speed::kRapid, 3), 15.0, sim::SensorModelParams::ideal(), geometry);
+    const ArmTrack track = trackRecording(rec, ArmTrackingParams{});
+    REQUIRE(track.lever_arm);
+    CHECK_FALSE(track.lever_arm->valid);
+    CHECK(track.lever_arm->refusal.find("not on the hinge's line") != std::string::npos);
+    // Raised past the turn, the same fit is accepted and finds it.
+    ArmTrackingParams wide;
+    wide.lever_arm.max_yaw_rad = 20.0 * kRadPerDeg;
+    const ArmTrack accepted = trackRecording(rec, wide);
+    REQUIRE(accepted.lever_arm->valid);
+    CHECK(std::abs(accepted.lever_arm->yaw_fit_rad * kDegPerRad + 15.0) < 0.3);
+  }
   SUBCASE("a recording that is all T-pose: nothing after it to fit") {
     sim::MotionSpec s = spec(sim::Motion::kReachForward, sim::Speed::kRapid, 1);
     s.duration_s = 2.0;  // inside the 3 s still T-pose

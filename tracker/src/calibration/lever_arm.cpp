@@ -12,6 +12,7 @@ namespace armtracker::calibration {
 void LeverArmParams::validate() const {
   requireInRange("lever_arm.prior_yaw_std_rad", prior_yaw_std_rad, 0.0, kPi / 4, true);
   requireInRange("lever_arm.systematic_accel_mps2", systematic_accel_mps2, 0.0, 10.0, true);
+  requireInRange("lever_arm.max_yaw_rad", max_yaw_rad, 0.0, kPi / 2, true);
   if (jackknife_blocks < 3 || jackknife_blocks > 100) {
     throw std::invalid_argument("lever_arm.jackknife_blocks = " + std::to_string(jackknife_blocks) +
                                 ", expected a value in [3, 100]");
@@ -162,6 +163,12 @@ LeverArmFit fitLeverArm(std::span<const ImuSample> samples, std::span<const Eige
   const double systematic = params.systematic_accel_mps2 / fit.yaw_signal_mps2;
   const double var = jackknife_var + systematic * systematic;
   fit.yaw_std_rad = std::sqrt(var);
+  // A noisy fit far out is shrunk by the prior below; a sharp one far out is a wrong model.
+  if (std::abs(fit.yaw_fit_rad) > params.max_yaw_rad && std::abs(fit.yaw_fit_rad) > 3.0 * fit.yaw_std_rad) {
+    return refuse("the fitted yaw, " + std::to_string(fit.yaw_fit_rad * kDegPerRad) + "° ± " +
+                  std::to_string(fit.yaw_std_rad * kDegPerRad) + "°, is beyond " +
+                  std::to_string(params.max_yaw_rad * kDegPerRad) + "°: the case is not on the hinge's line");
+  }
   const double prior_var = params.prior_yaw_std_rad * params.prior_yaw_std_rad;
   fit.yaw_applied_rad = prior_var / (prior_var + var) * fit.yaw_fit_rad;
   fit.valid = true;

@@ -50,6 +50,11 @@ struct LeverArmParams {
   // left after calibration (0.5 %, 0.3° of g ≈ 0.05 each) and the filter's tilt error (0.3°
   // of g ≈ 0.05) leaking gravity into the lever signal. Default 0.08. Range (0, 10].
   double systematic_accel_mps2 = 0.08;
+  // Largest fitted yaw believed, rad. A case turned further than this on the arm shows by eye;
+  // a sharp fit (more than 3 standard errors out) beyond it says the lever is not where the
+  // model puts it (the case sits off the hinge's line, so its offset from the bone has a part
+  // across z_IMU that reads as yaw) and is refused rather than applied. Default 8° (2.7 prior standard deviations). Range (0, π/2].
+  double max_yaw_rad = 8.0 * kRadPerDeg;
   // Jackknife blocks: consecutive, equal parts of the fitted span. Default 10. Range [3, 100].
   std::size_t jackknife_blocks = 10;
   // The fitted distance along the bone, as a fraction of l_u, must lie in this range; outside
