@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "armtracker/conventions.hpp"
 #include "armtracker/io/arm_recording.hpp"
 #include "armtracker/io/arm_track_csv.hpp"
 #include "armtracker/pipeline/device_source.hpp"
@@ -31,6 +32,24 @@ void printErrors(const char* label, const ArmErrors& e) {
 }
 
 const char* const kErrorHeader = "%-34s %8s %8s %10s %10s\n";
+
+// What the lever-arm fit did, in one line: the turn applied about the vertical, or why not.
+std::string leverArmSummary(const ArmTrack& track) {
+  if (!track.lever_arm) return "lever-arm alignment: off";
+  const calibration::LeverArmFit& fit = *track.lever_arm;
+  char text[256];
+  if (!fit.valid) {
+    std::snprintf(text, sizeof text, "lever-arm alignment: refused (%s); the T-pose's tilt alignment alone",
+                  fit.refusal.c_str());
+  } else {
+    std::snprintf(text, sizeof text,
+                  "lever-arm alignment: G turned %+.2f deg about the vertical (fit %+.2f +- %.2f deg, lever %.3f m, "
+                  "%zu samples)",
+                  -fit.yaw_applied_rad * kDegPerRad, fit.yaw_fit_rad * kDegPerRad, fit.yaw_std_rad * kDegPerRad,
+                  fit.lever_sensor_m.norm(), fit.samples);
+  }
+  return text;
+}
 
 // track --device: the live pipeline (the same LiveArmTracker as the viewer) for `seconds` of
 // wall time; every state past the T-pose window goes to the CSV, the link statistics to stderr.
@@ -125,8 +144,10 @@ int runTrack(const std::vector<std::string>& words) {
   if (recording.elbow_rad.empty() && recording.pot_raw.empty()) {
     throw UsageError(in + ": no elbow_deg or pot_raw column, so no elbow angle to track");
   }
-  io::writeArmTrackCsv(out, trackRecording(recording, params));
-  std::fprintf(stderr, "%s: %zu samples tracked -> %s\n", in.c_str(), recording.samples.size(), out.c_str());
+  const ArmTrack track = trackRecording(recording, params);
+  io::writeArmTrackCsv(out, track);
+  std::fprintf(stderr, "%s: %zu samples tracked -> %s\n%s: %s\n", in.c_str(), recording.samples.size(), out.c_str(),
+               in.c_str(), leverArmSummary(track).c_str());
   return 0;
 }
 
@@ -141,7 +162,9 @@ int runEvaluate(const std::vector<std::string>& words) {
   const std::string in = args.positional()[0];
   const io::ArmRecording recording = io::readArmRecording(in);
   if (recording.truth.empty()) throw UsageError(in + ": no truth columns (true_q_w.., true_elbow_x.., ...)");
-  const ArmErrors e = armErrors(trackRecording(recording, params), recording);
+  const ArmTrack track = trackRecording(recording, params);
+  const ArmErrors e = armErrors(track, recording);
+  std::printf("%s\n", leverArmSummary(track).c_str());
   std::printf(kErrorHeader, "RMSE", "elbow cm", "wrist cm", "upper deg", "angle deg");
   printErrors(in.c_str(), e);
   std::printf("%-34s %8.2f %8.2f\n", "paper (Xsens MVN, Section IV)", 4.0, 10.0);

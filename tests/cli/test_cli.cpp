@@ -159,6 +159,7 @@ TEST_CASE("cli: simulate, then track and evaluate the recording") {
   const Result tracked = run("track --in " + rec.string() + " --out " + arm.string());
   INFO(tracked.output);
   REQUIRE(tracked.status == 0);
+  CHECK(tracked.output.find("lever-arm alignment: ") != std::string::npos);
   std::ifstream file(arm);
   std::string header, first;
   std::getline(file, header);
@@ -184,6 +185,10 @@ TEST_CASE("cli: simulate, then track and evaluate the recording") {
   CHECK(evaluated.status == 0);
   CHECK(evaluated.output.find("elbow cm") != std::string::npos);
   CHECK(evaluated.output.find("Xsens") != std::string::npos);
+  CHECK(evaluated.output.find("lever-arm alignment: ") != std::string::npos);
+  const Result plain = run("evaluate " + rec.string() + " --lever-arm off");
+  CHECK(plain.status == 0);
+  CHECK(plain.output.find("lever-arm alignment: off") != std::string::npos);
 }
 
 TEST_CASE("cli: track and evaluate refuse recordings they cannot use") {
@@ -223,6 +228,10 @@ TEST_CASE("cli: --lever-arm off tracks with the T-pose alignment alone, and diff
   const fs::path on = dir / "on.csv", off = dir / "off.csv";
   REQUIRE(run("track --in " + rec.string() + " --out " + on.string()).status == 0);
   REQUIRE(run("track --in " + rec.string() + " --lever-arm off --out " + off.string()).status == 0);
+  const Result evaluated = run("evaluate " + rec.string());
+  INFO(evaluated.output);
+  // A brisk reach: the fit is accepted and turns G.
+  CHECK(evaluated.output.find("lever-arm alignment: G turned") != std::string::npos);
   std::ifstream a(on), b(off);
   std::string line_a, line_b;
   int differing = 0, rows = 0;

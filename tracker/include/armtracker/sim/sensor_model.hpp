@@ -17,7 +17,9 @@
 // Not modelled: Earth's rotation (7.3e-5 rad/s, far below the gyro noise over a recording),
 // temperature drift, the sensors' internal low-pass filters, sample-time jitter and dropouts,
 // the magnetometer's lower output rate (every IMU sample gets a fresh magnetometer reading),
-// and soft-tissue motion of the strap beyond the fixed mounting error.
+// soft-tissue motion of the strap beyond the fixed mounting and contact angle, and any motion
+// of the shoulder joint centre itself (the trunk and shoulder girdle are still, as the paper's
+// kinematics assume), which a real accelerometer would also feel.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <vector>
