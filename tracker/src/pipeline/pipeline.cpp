@@ -264,8 +264,11 @@ void Pipeline::work(SampleSource& source) {
     state.sample_counter = shared_->samples.load(std::memory_order_relaxed) + 1;
     state.arrival_time = sample.arrival_time;
     state.publish_time = Clock::now();
-    shared_->latest.write(state);
+    // History first: a reader that calls latest() and then history() must find the state
+    // latest() gave in the history (the other order let it see sample N while the history
+    // still ended at N − 1).
     shared_->history.push(state);
+    shared_->latest.write(state);
     tuning_->publish(tracker, state, sample, config_version);
     shared_->samples.store(state.sample_counter);
     shared_->status.store(state.status);
