@@ -33,9 +33,9 @@ const std::vector<Command>& commands() {
        "BROAD benchmark, Laidig et al. 2021) and prints per-trial and mean total / heading /\n"
        "inclination RMSE in degrees over the movement phases, and the time per sample.\n"
        "bench arm tracks the fixed simulated suite (every motion x speed x seeds 1..N, default N = 2,\n"
-       "20 s each) with\n"
-       "each filter (default: robust, paper) and prints elbow / wrist RMSE (cm), upper-arm and\n"
-       "elbow-angle RMSE (deg) per motion, per speed and overall, beside the paper's 4 / 10 cm.\n"
+       "20 s each) with each filter (default: robust, paper) and prints elbow / wrist RMSE (cm),\n"
+       "upper-arm and elbow-angle RMSE (deg) per motion, per speed and overall, beside the\n"
+       "paper's 4 / 10 cm.\n"
        "\n",
        runBench},
       {"simulate", "write a simulated arm-motion recording with its truth",
@@ -60,8 +60,9 @@ const std::vector<Command>& commands() {
        "shoulder at the origin, in the paper's frame G (--init tpose, default: the arm's frame in\n"
        "the initial still T-pose; its first 2.5 s calibrate the IMU's tilt on the arm, and with\n"
        "--lever-arm on, the default, the accelerometer's lever arm over the whole recording its\n"
-       "turn about the vertical, as far as the motion shows it) or ENU (--init accmag). The elbow angle is elbow_deg when the recording has it, else pot_raw with\n"
-       "the potentiometer calibration. Defaults: right arm, 0.30 m, 0.25 m, filter robust.\n"
+       "turn about the vertical, as far as the motion shows it) or ENU (--init accmag). The elbow\n"
+       "angle is elbow_deg when the recording has it, else pot_raw with the potentiometer\n"
+       "calibration. Defaults: right arm, 0.30 m, 0.25 m, filter robust.\n"
        "With --device it tracks live from a serial port (the tracker's dongle, or virtual-device) for S\n"
        "seconds (default 10) without a window, writes the samples after the T-pose window, and prints\n"
        "the link statistics (rate, lost frames, CRC failures, resyncs, reconnects, latency) on stderr,\n"

@@ -1,5 +1,6 @@
 #include "armtracker/calibration/lever_arm.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -84,11 +85,9 @@ LeverArmFit fitLeverArm(std::span<const ImuSample> samples, std::span<const Eige
   const std::size_t end = samples.size() > 0 ? samples.size() - 1 : 0;
   if (first >= end) return refuse("no samples after the T-pose");
 
-  // The design matrices, kept for the signal below; blocks of consecutive samples.
-  std::vector<Eigen::Matrix3d> design;
-  std::vector<Eigen::Vector3d> residual_force;
-  design.reserve(end - first);
-  residual_force.reserve(end - first);
+  // Normal equations per block of consecutive samples (the jackknife's parts).
+  const std::size_t blocks = params.jackknife_blocks;
+  std::vector<Normal> block(blocks);
   const Eigen::Vector3d gravity_enu(0.0, 0.0, gravity_mps2);
   for (std::size_t k = first; k < end; ++k) {
     const ImuSample& s = samples[k];
@@ -100,21 +99,15 @@ LeverArmFit fitLeverArm(std::span<const ImuSample> samples, std::span<const Eige
     }
     const Eigen::Vector3d rate = 0.5 * (s.gyro_sensor_rad_s + next.gyro_sensor_rad_s) - gyro_bias_rad_s;
     const Eigen::Vector3d rate_dot = (next.gyro_sensor_rad_s - s.gyro_sensor_rad_s) / dt_s;
-    design.push_back(cross(rate_dot) + cross(rate) * cross(rate));
-    residual_force.push_back(s.accel_sensor_mps2 - q_enu_from_imu[k].conjugate() * gravity_enu);
-  }
-  fit.samples = design.size();
-  const std::size_t blocks = params.jackknife_blocks;
-  if (fit.samples < 10 * blocks) return refuse("too few samples after the T-pose");
-
-  std::vector<Normal> block(blocks);
-  for (std::size_t i = 0; i < design.size(); ++i) {
     Eigen::Matrix<double, 3, 6> j;
-    j << design[i], Eigen::Matrix3d::Identity();
-    Normal& nb = block[i * blocks / design.size()];
+    j << cross(rate_dot) + cross(rate) * cross(rate), Eigen::Matrix3d::Identity();
+    const Eigen::Vector3d residual_force = s.accel_sensor_mps2 - q_enu_from_imu[k].conjugate() * gravity_enu;
+    Normal& nb = block[(k - first) * blocks / (end - first)];
     nb.lhs.noalias() += j.transpose() * j;
-    nb.rhs.noalias() += j.transpose() * residual_force[i];
+    nb.rhs.noalias() += j.transpose() * residual_force;
+    ++fit.samples;
   }
+  if (fit.samples < 10 * blocks) return refuse("too few samples after the T-pose");
   Normal all;
   for (const Normal& nb : block) {
     all.lhs += nb.lhs;
@@ -156,9 +149,9 @@ LeverArmFit fitLeverArm(std::span<const ImuSample> samples, std::span<const Eige
   const Eigen::Vector3d up_sensor = q_arm_from_imu_tilt.conjugate() * Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d bone_sensor = q_arm_from_imu_tilt.conjugate() * axis->horizontal_arm;
   const Eigen::Vector3d d_lever = up_sensor.cross(bone_sensor);
-  double signal_sq = 0.0;
-  for (const Eigen::Matrix3d& a : design) signal_sq += (a * d_lever).squaredNorm();
-  fit.yaw_signal_mps2 = std::sqrt(signal_sq / static_cast<double>(design.size()));
+  // Σ|A d|² = dᵀ (Σ AᵀA) d, and Σ AᵀA is the normal matrix's lever block.
+  const double signal_sq = d_lever.dot(all.lhs.topLeftCorner<3, 3>() * d_lever);
+  fit.yaw_signal_mps2 = std::sqrt(std::max(signal_sq, 0.0) / static_cast<double>(fit.samples));
   if (!(fit.yaw_signal_mps2 > 0.0)) return refuse("the motion carries no lever signal");
   const double systematic = params.systematic_accel_mps2 / fit.yaw_signal_mps2;
   const double var = jackknife_var + systematic * systematic;
