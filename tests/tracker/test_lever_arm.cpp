@@ -184,6 +184,26 @@ TEST_CASE("lever arm: non-finite readings and gaps are skipped, not fitted") {
   CHECK(std::abs(track.lever_arm->yaw_fit_rad * kDegPerRad + 1.5) < 0.3);
 }
 
+TEST_CASE("lever arm: a calibrated gyro bias is removed once, not twice") {
+  // The same recording with a constant added to every gyro reading, and that constant given as
+  // the calibration profile's bias: the filter sees identical samples, and so must the fit.
+  const ArmGeometry geometry;
+  const io::ArmRecording rec =
+      yawedRecording(spec(sim::Motion::kReachUp, sim::Speed::kRapid, 7), 1.5, sim::SensorModelParams{}, geometry);
+  io::ArmRecording offset = rec;
+  const Eigen::Vector3d bias_rad_s(0.02, -0.03, 0.01);
+  for (ImuSample& sample : offset.samples) sample.gyro_sensor_rad_s += bias_rad_s;
+  ArmTrackingParams calibrated;
+  calibrated.gyro_bias_sensor_rad_s = bias_rad_s;
+  const ArmTrack plain = trackRecording(rec, ArmTrackingParams{});
+  const ArmTrack corrected = trackRecording(offset, calibrated);
+  REQUIRE(plain.lever_arm->valid);
+  REQUIRE(corrected.lever_arm->valid);
+  // Only the rounding of adding and removing the constant may differ.
+  CHECK(std::abs(corrected.lever_arm->yaw_fit_rad - plain.lever_arm->yaw_fit_rad) < 1e-9);
+  CHECK((corrected.lever_arm->lever_sensor_m - plain.lever_arm->lever_sensor_m).norm() < 1e-9);
+}
+
 TEST_CASE("lever arm: parameters out of range are named") {
   calibration::LeverArmParams params;
   params.prior_yaw_std_rad = 0.0;

@@ -26,11 +26,11 @@ struct TPoseMeans {
   Eigen::Vector3d gyro_rad_s = Eigen::Vector3d::Zero();
 };
 
-TPoseMeans tposeMeans(const io::ArmRecording& recording, double window_s) {
+TPoseMeans tposeMeans(const std::vector<ImuSample>& samples, double window_s) {
   TPoseMeans means;
   std::size_t accel_count = 0, gyro_count = 0;
-  const double t0 = recording.samples.empty() ? 0.0 : recording.samples.front().t_s;
-  for (const ImuSample& s : recording.samples) {
+  const double t0 = samples.empty() ? 0.0 : samples.front().t_s;
+  for (const ImuSample& s : samples) {
     if (s.t_s - t0 > window_s) break;
     if (s.accel_sensor_mps2.allFinite()) {
       means.accel_mps2 += s.accel_sensor_mps2;
@@ -78,9 +78,6 @@ ArmTrack trackRecording(const io::ArmRecording& recording, const ArmTrackingPara
   config.setInitMode(InitMode::kAccMag);
   auto filter = makeFilter(params.filter_name, config);
   const bool tpose = params.init == InitMode::kTPose;
-  const bool align = tpose && params.tpose_alignment_s > 0.0;
-  const TPoseMeans means = align ? tposeMeans(recording, params.tpose_alignment_s) : TPoseMeans{};
-  Eigen::Quaterniond m_arm_from_imu = align ? tiltAlignment(means) : Eigen::Quaterniond::Identity();
   const std::size_t n = recording.samples.size();
   std::vector<ImuSample> samples;
   samples.reserve(n);
@@ -100,6 +97,11 @@ ArmTrack trackRecording(const io::ArmRecording& recording, const ArmTrackingPara
       reference_set = true;
     }
   }
+  // The T-pose's means over the samples as the filter saw them (sensor corrections applied),
+  // so the gyro mean is the bias the corrections left.
+  const bool align = tpose && params.tpose_alignment_s > 0.0;
+  const TPoseMeans means = align ? tposeMeans(samples, params.tpose_alignment_s) : TPoseMeans{};
+  Eigen::Quaterniond m_arm_from_imu = align ? tiltAlignment(means) : Eigen::Quaterniond::Identity();
   ArmTrack track;
   if (align && params.lever_arm_alignment) {
     // The mounting's turn about the vertical, from the motion that followed (lever_arm.hpp).
