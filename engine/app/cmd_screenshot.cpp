@@ -14,6 +14,7 @@
 #include "armtracker/tracking/arm_tracking.hpp"
 #include "armtracker/ui/imgui_layer.hpp"
 #include "armtracker/ui/panels.hpp"
+#include "docked_frame.hpp"
 #include "cli_args.hpp"
 #include "commands.hpp"
 #include "tracking_options.hpp"
@@ -33,9 +34,9 @@ Eigen::Quaterniond parseQuaternion(const std::string& text) {
   return q.normalized();
 }
 
-// The viewer's panels docked at the right edge, as a fresh session shows them: the wizard
-// at its first step, the tuning tab with the filter's params.
-void drawPanelsOnce(const gfx::RenderTarget& target, const ArmTrackingParams& params) {
+// The viewer's panels docked at the right edge beside `view`, as a fresh session shows them:
+// the wizard at its first step, the tuning tab with the filter's params. The whole frame.
+gfx::Image8 withPanels(const gfx::RenderTarget& view, int width, int height, const ArmTrackingParams& params) {
   ui::ImGuiLayer layer;
   const calibration::CalibrationWizard wizard;
   ui::PanelViews views;
@@ -44,14 +45,16 @@ void drawPanelsOnce(const gfx::RenderTarget& target, const ArmTrackingParams& pa
   views.filter.config = params.filters;
   ui::PanelStates states;
   states.select_tab = ui::PanelTab::kTuning;
+  const gfx::RenderTarget frame(width, height, 1);
   // ImGui sizes a new window on its first frame and draws it on the next.
-  for (int frame = 0; frame < 2; ++frame) {
-    layer.beginFrame(target.width(), target.height(), 1.0 / 60.0);
+  for (int n = 0; n < 2; ++n) {
+    layer.beginFrame(width, height, 1.0 / 60.0);
     ui::PanelEdits edits;  // nobody clicks in a screenshot
-    ui::drawPanels(views, edits, states, target.width(), target.height());
-    target.bind();
+    ui::drawPanels(views, edits, states, width, height);
+    placeView(view, frame);
     layer.endFrame();
   }
+  return frame.readPixels();
 }
 
 }  // namespace
@@ -100,16 +103,14 @@ int runScreenshot(const std::vector<std::string>& words) {
   gfx::HeadlessContext context;
   gfx::Renderer renderer;
   const view::ArmView arm_view(options.model_file, params.geometry, options.rig);
-  gfx::RenderTarget target(options.width, options.height, 4);
+  // With the panels the view is narrower, beside them, as in the viewer.
+  const bool panels = args.has("--panels");
+  const DockedLayout docked = dockedLayout(panels, ui::PanelLayout{}, options.width, options.width, options.height);
+  gfx::RenderTarget target(docked.view_width_px, options.height, 4);
   const auto camera = cameraFor(arm_view, options.camera, params.geometry.side == ArmSide::kRight);
   renderer.draw(arm_view.scene(now, history, camera, options.scene), target);
-  if (args.has("--panels")) {
-    drawPanelsOnce(target, params);
-    target.resolve();  // the panels too
-  } else {
-    renderer.resolve(target);
-  }
-  gfx::writePng(out, target.readPixels());
+  renderer.resolve(target);
+  gfx::writePng(out, panels ? withPanels(target, options.width, options.height, params) : target.readPixels());
   std::fprintf(stderr, "screenshot %dx%d (%s; %s) -> %s\n", options.width, options.height, context.platform().c_str(),
                context.renderer().c_str(), out.c_str());
   return 0;

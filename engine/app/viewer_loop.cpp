@@ -1,5 +1,6 @@
 #include "viewer_loop.hpp"
 
+#include "docked_frame.hpp"
 #include "exercise_overlay.hpp"
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 #include "armtracker/ui/imgui_layer.hpp"
 #include "armtracker/ui/view_status.hpp"
 #include "armtracker/ui/panels.hpp"
+#include "armtracker/ui/ui_probe.hpp"
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
@@ -105,9 +107,8 @@ class FrameRate {
 
 // The viewer's status over the view (view_status.hpp): the banner when the figure is not
 // live, and the status bar. Between beginFrame and endFrame.
-void drawViewStatus(ui::ViewerSession& session, const pipeline::ArmState& latest, bool panels_shown, int width, int height,
+void drawViewStatus(ui::ViewerSession& session, const pipeline::ArmState& latest, float view_width, int height,
                     const FrameRate& frame_rate) {
-  const float view_width = panels_shown ? ui::panelRect(width, height).x : static_cast<float>(width);
   std::optional<ui::LinkBanner> banner;
   pipeline::PipelineStats st;
   if (!session.connected()) {
@@ -119,7 +120,22 @@ void drawViewStatus(ui::ViewerSession& session, const pipeline::ArmState& latest
     banner = ui::linkBanner(st.status, since_s, st.source, st.last_error);
   }
   if (banner) ui::drawLinkBanner(*banner, view_width, static_cast<float>(height));
-  ui::drawStatusBar(ui::statusLine(st, frame_rate.perSecond(), sampleAgeMs(latest)), view_width, static_cast<float>(height));
+  const std::string line = ui::statusLine(st, frame_rate.perSecond(), sampleAgeMs(latest));
+  ui::drawStatusBar(line, view_width, static_cast<float>(height));
+  ui::probe::text("banner", banner ? banner->text : "");
+  ui::probe::text("status", line);
+  ui::probe::number("view.width", view_width);
+}
+
+// Ctrl+plus, Ctrl+minus and Ctrl+0 set the text size, as in a browser.
+void applyTextSizeKey(const gfx::KeyPress& key, ui::PanelLayout& layout) {
+  if (!key.ctrl) return;
+  switch (key.key) {
+    case GLFW_KEY_EQUAL: case GLFW_KEY_KP_ADD: layout.text_scale = ui::steppedTextScale(layout.text_scale, +1); break;
+    case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT: layout.text_scale = ui::steppedTextScale(layout.text_scale, -1); break;
+    case GLFW_KEY_0: case GLFW_KEY_KP_0: layout.text_scale = ui::steppedTextScale(layout.text_scale, 0); break;
+    default: break;
+  }
 }
 
 }  // namespace
@@ -144,10 +160,16 @@ FrameStats runViewerHeadless(ui::ViewerSession& session, const ArmTrackingParams
   gfx::HeadlessContext context;
   gfx::Renderer renderer;
   std::optional<ui::ImGuiLayer> layer;
-  if (run.panels) layer.emplace();
-  session.panelStates().select_tab = ui::PanelTab::kTuning;  // the sheet shows the live NIS plots
+  // With the panels, the view is drawn into its own target and placed beside them in `frame`.
+  std::unique_ptr<gfx::RenderTarget> frame;
+  if (run.panels) {
+    layer.emplace();
+    frame = std::make_unique<gfx::RenderTarget>(options.width, options.height, 1);
+  }
+  ui::PanelStates& states = session.panelStates();
+  states.select_tab = ui::PanelTab::kTuning;  // the sheet shows the live NIS plots
   std::unique_ptr<view::ArmView> arm_view = std::make_unique<view::ArmView>(options.model_file, params.geometry, options.rig);
-  gfx::RenderTarget target(options.width, options.height, 4);
+  std::unique_ptr<gfx::RenderTarget> view_target;
   gfx::OrbitCamera camera = cameraFor(*arm_view, options.camera, params.geometry.side == ArmSide::kRight);
   std::fprintf(stderr, "viewer: headless (%s; %s), %dx%d, model %s (%zu triangles)\n", context.platform().c_str(),
                context.renderer().c_str(), options.width, options.height, options.model_file.c_str(),
@@ -166,19 +188,25 @@ FrameStats runViewerHeadless(ui::ViewerSession& session, const ArmTrackingParams
     // input: none headless. newest tracker state → pose → scene
     if (elapsed_s >= seconds || !session.connected() || session.pipeline().finished()) break;
     if (followArm(session, options, arm_view)) camera = cameraFor(*arm_view, options.camera, session.geometry().side == ArmSide::kRight);
+    if (layer) layer->setTextScale(states.layout.text_scale);
+    const DockedLayout docked = dockedLayout(run.panels, states.layout, options.width, options.width, options.height);
+    fitViewTarget(view_target, docked.view_width_px, options.height);
     const TrackerSnapshot s = snapshot(session.pipeline(), options.scene.trail_seconds, scratch);
     gfx::FrameScene scene = arm_view->scene(s.now, s.history, camera, options.scene);
     if (run.exercise) addExerciseOverlay(run.exercise->overlay(), arm_view->shoulderWorld(), scene);
-    renderer.draw(scene, target);
-    // UI, docked at the right edge (the contact sheet shows it too)
+    renderer.draw(scene, *view_target);
+    // UI, docked at the right edge beside the view (the contact sheet shows it too)
     ui::PanelEdits edits;
     if (layer) {
-      layer->beginFrame(target.width(), target.height(), std::chrono::duration<double>(frame_start - previous_frame).count());
-      ui::drawPanels(session.views(), edits, session.panelStates(), target.width(), target.height());
+      renderer.resolve(*view_target);
+      layer->beginFrame(options.width, options.height, std::chrono::duration<double>(frame_start - previous_frame).count());
+      ui::probe::beginFrame();
+      ui::drawPanels(session.views(), edits, states, options.width, options.height);
       frame_rate.frame(frame_start);
-      drawViewStatus(session, s.state, true, target.width(), target.height(), frame_rate);
-      target.bind();
+      drawViewStatus(session, s.state, docked.view_width, options.height, frame_rate);
+      placeView(*view_target, *frame);
       layer->endFrame();
+      ui::probe::endFrame();
     }
     previous_frame = frame_start;
     glFlush();
@@ -187,8 +215,8 @@ FrameStats runViewerHeadless(ui::ViewerSession& session, const ArmTrackingParams
     stats.add(std::chrono::duration<double, std::milli>(Clock::now() - frame_start).count(), age_ms);
     // Capture frame k at (k + 1) / N of the run.
     if (captured < run.sheet_frames && elapsed_s >= seconds * (captured + 1) / (run.sheet_frames + 1)) {
-      if (layer) target.resolve(); else renderer.resolve(target);  // the panels are drawn into the target
-      sheet.push_back(target.readPixels());
+      if (!layer) renderer.resolve(*view_target);
+      sheet.push_back(layer ? frame->readPixels() : view_target->readPixels());
       ++captured;
     }
     session.apply(edits);  // between frames
@@ -207,6 +235,7 @@ FrameStats runViewerWindow(ui::ViewerSession& session, const ArmTrackingParams& 
   gfx::Window window(options.width, options.height, "armtracker");
   gfx::Renderer renderer;
   ui::ImGuiLayer layer(window.handle());
+  ui::PanelStates& states = session.panelStates();
   bool show_panels = run.panels;
   std::unique_ptr<view::ArmView> arm_view = std::make_unique<view::ArmView>(options.model_file, params.geometry, options.rig);
   bool right = params.geometry.side == ArmSide::kRight;
@@ -221,43 +250,50 @@ FrameStats runViewerWindow(ui::ViewerSession& session, const ArmTrackingParams& 
   auto previous_frame = start;
   std::fprintf(stderr,
                "viewer: drag to orbit (left), pan (right); wheel zooms; 1 front, 2 side, 3 top, 4 three-quarter; T trails, G "
-               "gizmo; P panels; shaders reload when saved; Esc quits\n");
+               "gizmo; P panels; Ctrl+plus / Ctrl+minus text size; shaders reload when saved; Esc quits\n");
   while (!window.shouldClose()) {
     const auto frame_start = Clock::now();
     if (run.seconds > 0.0 && std::chrono::duration<double>(frame_start - start).count() >= run.seconds) break;
     // input (the panels take the mouse and keys they are using)
     gfx::WindowInput input = window.poll();
     if (show_panels && layer.wantsMouse()) input.left_drag = input.right_drag = input.middle_drag = false, input.scroll_y = 0.0;
-    if (show_panels && layer.wantsKeyboard()) input.key_pressed = 0;
+    if (show_panels && layer.wantsKeyboard()) input.keys.clear();
     if (input.left_drag) camera.orbit(static_cast<float>(-input.cursor_dx * 0.008), static_cast<float>(input.cursor_dy * 0.008));
     if (input.right_drag || input.middle_drag) {
       const float k = 0.0015f * camera.distance_m;
       camera.pan(static_cast<float>(-input.cursor_dx) * k, static_cast<float>(input.cursor_dy) * k);
     }
     if (input.scroll_y != 0.0) camera.zoom(static_cast<float>(std::pow(0.9, input.scroll_y)));
-    switch (input.key_pressed) {
-      case GLFW_KEY_ESCAPE: window.requestClose(); break;
-      case GLFW_KEY_1: camera.applyPreset(gfx::CameraPreset::kFront, right); break;
-      case GLFW_KEY_2: camera.applyPreset(gfx::CameraPreset::kSide, right); break;
-      case GLFW_KEY_3: camera.applyPreset(gfx::CameraPreset::kTop, right); break;
-      case GLFW_KEY_4: camera.applyPreset(gfx::CameraPreset::kThreeQuarter, right); break;
-      case GLFW_KEY_T: scene_options.trails = !scene_options.trails; break;
-      case GLFW_KEY_G: scene_options.sensor_gizmo = !scene_options.sensor_gizmo; break;
-      case GLFW_KEY_P: show_panels = !show_panels; break;
-      default: break;
+    for (const gfx::KeyPress& key : input.keys) {
+      applyTextSizeKey(key, states.layout);
+      switch (key.ctrl ? 0 : key.key) {
+        case GLFW_KEY_ESCAPE: window.requestClose(); break;
+        case GLFW_KEY_1: camera.applyPreset(gfx::CameraPreset::kFront, right); break;
+        case GLFW_KEY_2: camera.applyPreset(gfx::CameraPreset::kSide, right); break;
+        case GLFW_KEY_3: camera.applyPreset(gfx::CameraPreset::kTop, right); break;
+        case GLFW_KEY_4: camera.applyPreset(gfx::CameraPreset::kThreeQuarter, right); break;
+        case GLFW_KEY_T: scene_options.trails = !scene_options.trails; break;
+        case GLFW_KEY_G: scene_options.sensor_gizmo = !scene_options.sensor_gizmo; break;
+        case GLFW_KEY_P: show_panels = !show_panels; break;
+        default: break;
+      }
     }
     if (const std::string error = renderer.reloadIfChanged(); error != shader_error) {
       shader_error = error;
       if (!error.empty()) std::fprintf(stderr, "viewer: shader reload failed, keeping the previous shaders:\n%s\n", error.c_str());
     }
-    // newest tracker state → pose → scene
+    // newest tracker state → pose → scene, in the view beside the panels
     int width = 0, height = 0;
     window.framebufferSize(width, height);
     if (width <= 0 || height <= 0) {  // minimised
       std::this_thread::sleep_for(std::chrono::milliseconds(30));
       continue;
     }
-    if (!target || target->width() != width || target->height() != height) target = std::make_unique<gfx::RenderTarget>(width, height, 4);
+    // ImGui lays out in window coordinates, which differ from pixels on a HiDPI screen.
+    int window_width = width, window_height = height;
+    glfwGetWindowSize(window.handle(), &window_width, &window_height);
+    const DockedLayout docked = dockedLayout(show_panels, states.layout, width, window_width, window_height);
+    fitViewTarget(target, docked.view_width_px, height);
     if (!session.connected()) {  // disconnected from the device panel: the last pose stays
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
@@ -270,21 +306,25 @@ FrameStats runViewerWindow(ui::ViewerSession& session, const ArmTrackingParams& 
     gfx::FrameScene scene = arm_view->scene(s.now, s.history, camera, scene_options);
     if (run.exercise) addExerciseOverlay(run.exercise->overlay(), arm_view->shoulderWorld(), scene);
     renderer.draw(scene, *target);
-    renderer.resolve(*target);  // the UI goes over it in the window's framebuffer
-    // The resolved sRGB image goes to the window's framebuffer as it is.
+    renderer.resolve(*target);
+    // The resolved sRGB image goes to the window's framebuffer as it is, at its left.
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, width, height);
     glDisable(GL_FRAMEBUFFER_SRGB);
-    target->blitTo(0, width, height);
-    // UI, over the scene in the window's framebuffer
+    glClearColor(0.06f, 0.06f, 0.06f, 1.0f);  // the panels' background, under their column
+    glClear(GL_COLOR_BUFFER_BIT);
+    target->blitTo(0, target->width(), target->height());
+    // UI: the panels beside the view, the banner and status bar over it
     ui::PanelEdits edits;
+    layer.setTextScale(states.layout.text_scale);
     layer.beginFrame(width, height, std::chrono::duration<double>(frame_start - previous_frame).count());
-    // ImGui lays out in window coordinates, which differ from pixels on a HiDPI screen.
-    int window_width = width, window_height = height;
-    glfwGetWindowSize(window.handle(), &window_width, &window_height);
-    if (show_panels) ui::drawPanels(session.views(), edits, session.panelStates(), window_width, window_height);
+    ui::probe::beginFrame();
+    if (show_panels) ui::drawPanels(session.views(), edits, states, window_width, window_height);
     frame_rate.frame(frame_start);
-    drawViewStatus(session, s.state, show_panels, window_width, window_height, frame_rate);
+    drawViewStatus(session, s.state, docked.view_width, window_height, frame_rate);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     layer.endFrame();
+    ui::probe::endFrame();
     previous_frame = frame_start;
     // present
     const auto age_ms = sampleAgeMs(s.state);  // at submission

@@ -16,3 +16,11 @@ target_include_directories(armtracker_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_link_libraries(armtracker_ui PUBLIC armtracker_gfx armtracker_core nlohmann_json::nlohmann_json PkgConfig::IMGUI glfw
                       OpenGL::OpenGL PkgConfig::STB)
 target_compile_options(armtracker_ui PRIVATE ${ARMTRACKER_WARNINGS})
+# The panels' text (imgui_layer.hpp): DejaVu Sans from fonts-dejavu-core. Without it the build
+# still works and the viewer says, at run time, that it uses ImGui's built-in font.
+find_file(ARMTRACKER_UI_FONT DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu NO_DEFAULT_PATH)
+if(ARMTRACKER_UI_FONT)
+  target_compile_definitions(armtracker_ui PRIVATE ARMTRACKER_UI_FONT="${ARMTRACKER_UI_FONT}")
+else()
+  message(STATUS "ui: DejaVuSans.ttf not found (apt-get install fonts-dejavu-core): the panels use ImGui's built-in font")
+endif()

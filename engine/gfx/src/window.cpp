@@ -17,7 +17,7 @@ std::string glfwLastError() {
 
 struct ScrollAccumulator {
   double y = 0.0;
-  int key = 0;
+  std::vector<KeyPress> keys;
 };
 
 }  // namespace
@@ -48,8 +48,9 @@ Window::Window(int width, int height, const std::string& title) {
   glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double dy) {
     static_cast<ScrollAccumulator*>(glfwGetWindowUserPointer(w))->y += dy;
   });
-  glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
-    if (action == GLFW_PRESS) static_cast<ScrollAccumulator*>(glfwGetWindowUserPointer(w))->key = key;
+  glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) {
+    if (action != GLFW_PRESS) return;
+    static_cast<ScrollAccumulator*>(glfwGetWindowUserPointer(w))->keys.push_back({key, (mods & GLFW_MOD_CONTROL) != 0});
   });
 }
 
@@ -67,7 +68,7 @@ void Window::framebufferSize(int& width, int& height) const { glfwGetFramebuffer
 WindowInput Window::poll() {
   auto* accumulator = static_cast<ScrollAccumulator*>(glfwGetWindowUserPointer(window_));
   accumulator->y = 0.0;
-  accumulator->key = 0;
+  accumulator->keys.clear();
   glfwPollEvents();
   WindowInput input;
   double x = 0.0, y = 0.0;
@@ -83,7 +84,7 @@ WindowInput Window::poll() {
   input.right_drag = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
   input.middle_drag = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
   input.scroll_y = accumulator->y;
-  input.key_pressed = accumulator->key;
+  input.keys = accumulator->keys;
   return input;
 }
 

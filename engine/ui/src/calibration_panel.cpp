@@ -6,6 +6,8 @@
 
 #include "armtracker/conventions.hpp"
 #include "armtracker/ui/panels.hpp"
+#include "armtracker/ui/ui_probe.hpp"
+#include "widgets.hpp"
 #include "plot.hpp"
 
 namespace armtracker::ui {
@@ -81,6 +83,8 @@ void drawCalibrationPanel(const CalibrationView& view, CalibrationEdits& edits, 
                                                                                                    : StepPhase::kFailed));
     }
     if (ImGui::Selectable(label, wizard.step() == step)) edits.go_to = step;
+    probe::item(calibration::wizardStepName(step));
+    probe::text(std::string("wizard.outcome.") + calibration::wizardStepName(step), calibration::stepOutcomeName(outcome));
     if (coloured) ImGui::PopStyleColor();
   }
   ImGui::Separator();
@@ -88,21 +92,27 @@ void drawCalibrationPanel(const CalibrationView& view, CalibrationEdits& edits, 
               calibration::wizardStepName(wizard.step()));
   ImGui::TextColored(phaseColour(wizard.phase()), "[%s]", calibration::stepPhaseName(wizard.phase()));
   ImGui::TextWrapped("%s", wizard.message().c_str());
+  probe::text("wizard.step", calibration::wizardStepName(wizard.step()));
+  probe::text("wizard.phase", calibration::stepPhaseName(wizard.phase()));
+  probe::text("wizard.message", wizard.message());
+  probe::text("wizard.complete", wizard.complete() ? "yes" : "no");
   switch (wizard.step()) {
     case WizardStep::kArm:
       if (ImGui::RadioButton("right arm", profile.geometry.side == ArmSide::kRight)) edits.side = ArmSide::kRight;
+      probe::item("right arm");
       ImGui::SameLine();
       if (ImGui::RadioButton("left arm", profile.geometry.side == ArmSide::kLeft)) edits.side = ArmSide::kLeft;
+      probe::item("left arm");
       break;
     case WizardStep::kSegments:
-      ImGui::SetNextItemWidth(120.0f);
+      ImGui::SetNextItemWidth(emWidth(8.0f));
       ImGui::InputFloat("upper arm [m]", &state.upper_arm_m, 0.005f, 0.05f, "%.3f");
-      ImGui::SetNextItemWidth(120.0f);
+      ImGui::SetNextItemWidth(emWidth(8.0f));
       ImGui::InputFloat("forearm [m]", &state.forearm_m, 0.005f, 0.05f, "%.3f");
-      if (ImGui::Button("Use measured")) edits.measured_segments_m = std::pair<double, double>(state.upper_arm_m, state.forearm_m);
-      ImGui::SetNextItemWidth(120.0f);
+      if (probedButton("Use measured")) edits.measured_segments_m = std::pair<double, double>(state.upper_arm_m, state.forearm_m);
+      ImGui::SetNextItemWidth(emWidth(8.0f));
       ImGui::InputFloat("height [m]", &state.height_m, 0.01f, 0.1f, "%.2f");
-      if (ImGui::Button("Estimate from height (0.186 H, 0.146 H)")) edits.height_m = state.height_m;
+      if (probedButton("Estimate from height (0.186 H, 0.146 H)")) edits.height_m = state.height_m;
       ImGui::Text("now: upper arm %.3f m, forearm %.3f m", profile.geometry.upper_arm_length_m, profile.geometry.forearm_length_m);
       break;
     case WizardStep::kPotentiometer:
@@ -111,35 +121,36 @@ void drawCalibrationPanel(const CalibrationView& view, CalibrationEdits& edits, 
       if (wizard.phase() == StepPhase::kCollecting) {
         ImGui::ProgressBar(static_cast<float>(wizard.progress()));
         if (wizard.repeats() > 0) ImGui::Text("repeated %d time(s) after motion", wizard.repeats());
-      } else if (ImGui::Button(wizard.step() == WizardStep::kPotentiometer && wizard.potAtFlexedPoint() ? "Begin (flexed)"
+      } else if (probedButton(wizard.step() == WizardStep::kPotentiometer && wizard.potAtFlexedPoint() ? "Begin (flexed)"
                                                                                                          : "Begin")) {
         edits.begin = true;
       }
       break;
     case WizardStep::kMagnetometer:
-      if (wizard.phase() != StepPhase::kCollecting && ImGui::Button("Begin")) edits.begin = true;
+      if (wizard.phase() != StepPhase::kCollecting && probedButton("Begin")) edits.begin = true;
       magnetometerView(wizard, ImGui::GetContentRegionAvail().x);
       break;
     case WizardStep::kDone:
-      if (ImGui::Button(wizard.complete() ? "Use this profile now" : "Use this profile now (incomplete)")) edits.use_profile = true;
+      if (probedButton(wizard.complete() ? "Use this profile now" : "Use this profile now (incomplete)")) edits.use_profile = true;
       break;
   }
-  if (wizard.step() != WizardStep::kArm && ImGui::Button("< Back")) edits.back = true;
+  if (wizard.step() != WizardStep::kArm && probedButton("< Back")) edits.back = true;
   if (wizard.step() != WizardStep::kDone) {
     ImGui::SameLine();
-    if (ImGui::Button(wizard.phase() == StepPhase::kPassed ? "Next >" : "Skip >")) edits.next = true;
+    if (probedButton(wizard.phase() == StepPhase::kPassed ? "Next >" : "Skip >")) edits.next = true;
   }
   ImGui::Separator();
-  ImGui::SetNextItemWidth(160.0f);
+  ImGui::SetNextItemWidth(emWidth(10.5f));
   ImGui::InputText("user", state.user, sizeof state.user);
   ImGui::SameLine();
-  if (ImGui::Button("Save profile")) edits.save_profile = std::string(state.user);
+  if (probedButton("Save profile")) edits.save_profile = std::string(state.user);
   for (const std::string& name : view.profiles) {
-    if (ImGui::SmallButton(("load " + name).c_str())) edits.load_profile = name;
+    if (probedSmallButton(("load " + name).c_str())) edits.load_profile = name;
     ImGui::SameLine();
   }
   ImGui::NewLine();
   if (!view.status.empty()) ImGui::TextWrapped("%s", view.status.c_str());
+  probe::text("calibration.status", view.status);
 }
 
 }  // namespace armtracker::ui

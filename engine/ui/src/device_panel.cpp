@@ -8,6 +8,8 @@
 #include <cstring>
 
 #include "armtracker/ui/panels.hpp"
+#include "armtracker/ui/ui_probe.hpp"
+#include "widgets.hpp"
 
 namespace armtracker::ui {
 
@@ -82,8 +84,9 @@ SourceRequest deviceRequest(const DeviceView& view, const DevicePanelState& stat
 void drawDevicePanel(const DeviceView& view, DeviceEdits& edits, DevicePanelState& state) {
   syncDevicePanel(view, state);
   static constexpr const char* kKinds[] = {"simulator", "serial port", "virtual device", "replay file"};
-  ImGui::Combo("source", &state.kind, kKinds, IM_ARRAYSIZE(kKinds));
+  probedCombo("source", &state.kind, kKinds, IM_ARRAYSIZE(kKinds));
   const auto kind = static_cast<SourceKind>(state.kind);
+  probe::text("device.kind", kKinds[std::clamp(state.kind, 0, static_cast<int>(IM_ARRAYSIZE(kKinds)) - 1)]);
   if (kind == SourceKind::kSerial) {
     if (view.ports.empty()) {
       ImGui::TextDisabled("no serial ports found (/dev/serial/by-id, ttyACM*, ttyUSB*)");
@@ -97,21 +100,22 @@ void drawDevicePanel(const DeviceView& view, DeviceEdits& edits, DevicePanelStat
       }
     }
     ImGui::SameLine();
-    if (ImGui::SmallButton("rescan")) edits.rescan_ports = true;
+    if (probedSmallButton("rescan")) edits.rescan_ports = true;
   } else if (kind == SourceKind::kReplay) {
     ImGui::InputText("file", state.replay_file, sizeof state.replay_file);
+    probe::item("file");
   }
   if (kind == SourceKind::kSerial || kind == SourceKind::kVirtualDevice) {
     static constexpr const char* kProtocols[] = {"tracker link (Wixel dongle)", "UM7 connected directly"};
-    ImGui::Combo("protocol", &state.protocol, kProtocols, IM_ARRAYSIZE(kProtocols));
+    probedCombo("protocol", &state.protocol, kProtocols, IM_ARRAYSIZE(kProtocols));
     if (state.protocol == 1) {
       static constexpr const char* kForms[] = {"all-raw", "raw", "processed", "all-processed", "keep the UM7's rates"};
-      ImGui::Combo("UM7 broadcast", &state.um7_broadcast, kForms, IM_ARRAYSIZE(kForms));
+      probedCombo("UM7 broadcast", &state.um7_broadcast, kForms, IM_ARRAYSIZE(kForms));
       ImGui::BeginDisabled(state.um7_broadcast == 4);
       ImGui::SliderInt("UM7 rate [Hz]", &state.um7_rate_hz, 1, 255, "%d", ImGuiSliderFlags_AlwaysClamp);
       ImGui::EndDisabled();
       static constexpr const char* kBauds[] = {"stay at 115200", "9600", "19200", "38400", "57600", "115200", "230400", "460800", "921600"};
-      ImGui::Combo("UM7 baud", &state.um7_baud, kBauds, IM_ARRAYSIZE(kBauds));
+      probedCombo("UM7 baud", &state.um7_baud, kBauds, IM_ARRAYSIZE(kBauds));
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("switches the UM7 and the port at each connect (CREG_COM_SETTINGS)");
     }
   }
@@ -119,13 +123,16 @@ void drawDevicePanel(const DeviceView& view, DeviceEdits& edits, DevicePanelStat
   const bool can_connect = !(kind == SourceKind::kSerial && request.path.empty()) &&
                            !(kind == SourceKind::kReplay && request.path.empty());
   ImGui::BeginDisabled(!can_connect);
-  if (ImGui::Button(view.running ? "Reconnect" : "Connect")) edits.connect = request;
+  if (probedButton(view.running ? "Reconnect" : "Connect")) edits.connect = request;
   ImGui::EndDisabled();
   ImGui::SameLine();
   ImGui::BeginDisabled(!view.running);
-  if (ImGui::Button("Disconnect")) edits.disconnect = true;
+  if (probedButton("Disconnect")) edits.disconnect = true;
   ImGui::EndDisabled();
   if (!view.error.empty()) ImGui::TextColored(kFailureColour, "%s", view.error.c_str());
+  probe::text("device.error", view.error);
+  probe::text("device.source", view.stats.source);
+  probe::text("device.status", pipeline::trackingStatusName(view.stats.status));
   ImGui::Separator();
   const pipeline::PipelineStats& s = view.stats;
   ImGui::Text("source: %s", s.source.empty() ? "(none)" : s.source.c_str());
@@ -160,21 +167,26 @@ void drawRecordingPanel(const RecordingView& view, RecordingEdits& edits, Record
   ImGui::BeginDisabled(!view.recorder_available || view.recording);
   // The whole name is selected on a click, so typing replaces it instead of appending to it.
   ImGui::InputText("file##rec", state.file, sizeof state.file, ImGuiInputTextFlags_AutoSelectAll);
+  probe::item("recording file");
   ImGui::EndDisabled();
   if (!view.recorder_available) {
     ImGui::TextDisabled("no recorder in this build");
   } else if (!view.recording) {
-    if (ImGui::Button("Record") && std::strlen(state.file) > 0) edits.start_recording = std::string(state.file);
+    if (probedButton("Record") && std::strlen(state.file) > 0) edits.start_recording = std::string(state.file);
   } else {
-    if (ImGui::Button("Stop")) edits.stop_recording = true;
+    if (probedButton("Stop")) edits.stop_recording = true;
     ImGui::SameLine();
     ImGui::Text("recording %s: %.1f s", view.file.c_str(), view.recorded_s);
   }
   if (!view.status.empty()) {
     if (view.status_is_error) ImGui::PushStyleColor(ImGuiCol_Text, kFailureColour);
     ImGui::TextWrapped("%s", view.status.c_str());
+    probe::item("recording status");
     if (view.status_is_error) ImGui::PopStyleColor();
   }
+  probe::text("recording.status", view.status);
+  probe::text("recording.error", view.status_is_error ? "yes" : "no");
+  probe::text("recording.active", view.recording ? "yes" : "no");
   ImGui::Separator();
   ImGui::TextUnformatted("Replay");
   if (!view.replay) {
@@ -182,9 +194,9 @@ void drawRecordingPanel(const RecordingView& view, RecordingEdits& edits, Record
     return;
   }
   const ReplayView& r = *view.replay;
-  if (ImGui::Button(r.paused ? "Play" : "Pause")) edits.paused = !r.paused;
+  if (probedButton(r.paused ? "Play" : "Pause")) edits.paused = !r.paused;
   ImGui::SameLine();
-  if (ImGui::Button("|<")) edits.seek_s = 0.0;
+  if (probedButton("|<")) edits.seek_s = 0.0;
   double speed = r.speed;
   static constexpr double kMinSpeed = 0.05, kMaxSpeed = 100.0;
   if (ImGui::SliderScalar("speed", ImGuiDataType_Double, &speed, &kMinSpeed, &kMaxSpeed, "%.2fx", ImGuiSliderFlags_Logarithmic)) {
@@ -194,13 +206,20 @@ void drawRecordingPanel(const RecordingView& view, RecordingEdits& edits, Record
   const double zero = 0.0, duration = std::max(r.duration_s, 1e-3);
   // Seek on release, so dragging does not restart the replay at every frame; meanwhile the
   // slider shows the dragged value, not the replay's moving position.
-  ImGui::SliderScalar("position [s]", ImGuiDataType_Double, &position, &zero, &duration, "%.1f", ImGuiSliderFlags_AlwaysClamp);
+  // The whole column's width, its name above it: the longer the slider, the finer the seek.
+  ImGui::TextUnformatted("position [s]");
+  ImGui::SetNextItemWidth(-1.0f);
+  ImGui::SliderScalar("##position", ImGuiDataType_Double, &position, &zero, &duration, "%.1f", ImGuiSliderFlags_AlwaysClamp);
+  probe::item("position [s]");
   if (ImGui::IsItemActive()) state.seek_drag_s = position;
   if (ImGui::IsItemDeactivated()) {
     if (ImGui::IsItemDeactivatedAfterEdit() && state.seek_drag_s) edits.seek_s = *state.seek_drag_s;
     state.seek_drag_s.reset();
   }
   ImGui::Text("%.1f / %.1f s", r.position_s, r.duration_s);
+  probe::number("replay.position_s", r.position_s);
+  probe::number("replay.duration_s", r.duration_s);
+  probe::text("replay.paused", r.paused ? "yes" : "no");
 }
 
 }  // namespace armtracker::ui

@@ -1,8 +1,10 @@
 #include "armtracker/ui/imgui_layer.hpp"
 
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
+
+#include <cstdio>
+#include <filesystem>
 
 #include "armtracker/gfx/gl.hpp"
 
@@ -17,20 +19,59 @@ void createContext() {
   io.IniFilename = nullptr;  // no imgui.ini next to wherever the viewer was started
   io.LogFilename = nullptr;
   ImGui::StyleColorsDark();
-  ImGui::GetStyle().WindowRounding = 0.0f;
+  ImGuiStyle& style = ImGui::GetStyle();
+  style.WindowRounding = 0.0f;
+  style.Colors[ImGuiCol_WindowBg].w = 1.0f;  // docked beside the view, not over it
+}
+
+// The UI font (engine/ui/CMakeLists.txt finds it); empty when the build found none.
+const char* uiFontFile() {
+#ifdef ARMTRACKER_UI_FONT
+  return ARMTRACKER_UI_FONT;
+#else
+  return "";
+#endif
 }
 
 }  // namespace
 
 ImGuiLayer::ImGuiLayer() {
   createContext();
+  base_style_ = ImGui::GetStyle();
   ImGui_ImplOpenGL3_Init("#version 330");
 }
 
 ImGuiLayer::ImGuiLayer(GLFWwindow* window) : window_(true) {
   createContext();
+  base_style_ = ImGui::GetStyle();
   ImGui_ImplGlfw_InitForOpenGL(window, /*install_callbacks=*/true);
   ImGui_ImplOpenGL3_Init("#version 330");
+}
+
+void ImGuiLayer::applyTextScale() {
+  if (wanted_scale_ == applied_scale_) return;
+  ImGuiIO& io = ImGui::GetIO();
+  io.Fonts->Clear();
+  const char* file = uiFontFile();
+  static bool said = false;
+  if (*file && std::filesystem::exists(file)) {
+    io.Fonts->AddFontFromFileTTF(file, 15.0f * wanted_scale_);
+  } else {
+    if (!said) {
+      std::fprintf(stderr, "viewer: the UI font %s is missing (apt-get install fonts-dejavu-core); using ImGui's built-in font\n",
+                   *file ? file : "DejaVuSans.ttf");
+      said = true;
+    }
+    ImFontConfig config;
+    config.SizePixels = 13.0f * wanted_scale_;
+    io.Fonts->AddFontDefault(&config);
+  }
+  ImGui_ImplOpenGL3_DestroyFontsTexture();
+  ImGui_ImplOpenGL3_CreateFontsTexture();
+  ImGuiStyle& style = ImGui::GetStyle();
+  style = base_style_;
+  style.ScaleAllSizes(wanted_scale_);
+  applied_scale_ = wanted_scale_;
 }
 
 ImGuiLayer::~ImGuiLayer() {
@@ -40,7 +81,8 @@ ImGuiLayer::~ImGuiLayer() {
 }
 
 void ImGuiLayer::beginFrame(int width, int height, double dt_s) {
-  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplOpenGL3_NewFrame();  // makes the device objects on the first frame
+  applyTextScale();
   ImGuiIO& io = ImGui::GetIO();
   if (window_) {
     ImGui_ImplGlfw_NewFrame();

@@ -9,6 +9,8 @@
 
 #include "armtracker/ui/filter_knobs.hpp"
 #include "armtracker/ui/panels.hpp"
+#include "armtracker/ui/ui_probe.hpp"
+#include "widgets.hpp"
 #include "plot.hpp"
 
 namespace armtracker::ui {
@@ -42,7 +44,7 @@ void nisPlot(const char* id, const std::vector<pipeline::FilterDiagnosticsSample
       detail::ReferenceLine{static_cast<float>(std::log10(band.lower)), kBandColour},
       detail::ReferenceLine{static_cast<float>(std::log10(band.upper)), kBandColour},
       detail::ReferenceLine{static_cast<float>(std::log10(dof)), kDofColour}};
-  detail::plotSeries(id, values, -4.0f, 3.0f, lines, 70.0f, IM_COL32(230, 230, 230, 255));
+  detail::plotSeries(id, values, -4.0f, 3.0f, lines, emWidth(4.7f), IM_COL32(230, 230, 230, 255));
 }
 
 void rawPlot(const char* id, const std::vector<pipeline::FilterDiagnosticsSample>& d, int which) {
@@ -51,14 +53,14 @@ void rawPlot(const char* id, const std::vector<pipeline::FilterDiagnosticsSample
     const auto& v = which == 0 ? s.gyro_sensor_rad_s : which == 1 ? s.accel_sensor_mps2 : s.mag_sensor_ut;
     for (std::size_t a = 0; a < 3; ++a) xyz[a].push_back(static_cast<float>(v[a]));
   }
-  detail::plotXyz(id, xyz[0], xyz[1], xyz[2], 110.0f);
+  detail::plotXyz(id, xyz[0], xyz[1], xyz[2], emWidth(7.5f));
 }
 
 void errorPlot(const char* id, const char* what, const char* unit, const std::vector<float>& values, float min_top) {
   if (values.empty()) return;
   const float worst = *std::max_element(values.begin(), values.end());
   ImGui::Text("%s: now %.2f %s, max %.2f %s", what, static_cast<double>(values.back()), unit, static_cast<double>(worst), unit);
-  detail::plotSeries(id, values, 0.0f, std::max(min_top, worst), {}, 60.0f, IM_COL32(240, 160, 80, 255));
+  detail::plotSeries(id, values, 0.0f, std::max(min_top, worst), {}, emWidth(4.0f), IM_COL32(240, 160, 80, 255));
 }
 
 }  // namespace
@@ -83,6 +85,8 @@ NisMeter nisMeter(const tuning::NisWindowStats& stats, int dof) {
 void drawNoisePanel(const FilterView& view, FilterEdits& edits, NoisePanelState& state) {
   ImGui::Text("Filter: %s   config v%llu (applied v%llu)", view.filter_name.c_str(),
               static_cast<unsigned long long>(view.submitted_version), static_cast<unsigned long long>(view.applied_version));
+  probe::number("tuning.submitted_version", static_cast<double>(view.submitted_version));
+  probe::number("tuning.applied_version", static_cast<double>(view.applied_version));
   if (view.filter_name == "robust") {
     ImGui::TextUnformatted("Consistency (mean NIS should equal its dof):");
     meterRow("accel", view.accel_nis, 2);
@@ -92,7 +96,7 @@ void drawNoisePanel(const FilterView& view, FilterEdits& edits, NoisePanelState&
   }
   static constexpr const char* kPlots[] = {"NIS", "raw gyro (rad/s)", "raw accel (m/s^2)", "raw mag (uT)",
                                            "heading innovation (rad)", "error vs truth"};
-  ImGui::Combo("plot", &state.plot, kPlots, IM_ARRAYSIZE(kPlots));
+  probedCombo("plot", &state.plot, kPlots, IM_ARRAYSIZE(kPlots));
   switch (state.plot) {
     case 0:
       ImGui::TextUnformatted("accel NIS (log10, 1e-4..1e3), chi2(2) 95% band, dof");
@@ -107,10 +111,11 @@ void drawNoisePanel(const FilterView& view, FilterEdits& edits, NoisePanelState&
       std::vector<float> values;
       for (const auto& s : view.diagnostics) values.push_back(static_cast<float>(s.heading_innovation_rad));
       const std::array<detail::ReferenceLine, 1> zero = {detail::ReferenceLine{0.0f, kDofColour}};
-      detail::plotSeries("##heading", values, -0.5f, 0.5f, zero, 110.0f, IM_COL32(230, 230, 230, 255));
+      detail::plotSeries("##heading", values, -0.5f, 0.5f, zero, emWidth(7.5f), IM_COL32(230, 230, 230, 255));
       break;
     }
     default:
+      probe::text("tuning.truth", view.orientation_error_deg.empty() ? "no" : "yes");
       if (view.orientation_error_deg.empty()) {
         ImGui::TextDisabled("no ground truth in this source");
         break;
@@ -135,29 +140,34 @@ void drawNoisePanel(const FilterView& view, FilterEdits& edits, NoisePanelState&
     ImGui::SetNextItemWidth(-1.0f);
     changed |= ImGui::SliderScalar(("##" + std::string(knob.key)).c_str(), ImGuiDataType_Double, &value, &knob.min, &knob.max,
                                    "%.4g", knob.log_scale ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
+    probe::item(label);
   }
   if (changed) edits.submit = config;
-  if (ImGui::Button("Defaults")) edits.reset_defaults = true;
+  if (probedButton("Defaults")) edits.reset_defaults = true;
   ImGui::SameLine();
   ImGui::BeginDisabled(!view.auto_tune_available);
-  if (ImGui::Button("Auto-tune on the recording")) edits.auto_tune = true;
+  if (probedButton("Auto-tune on the recording")) edits.auto_tune = true;
   // A greyed button says why.
   if (!view.auto_tune_available && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
-    ImGui::SetTooltip(view.filter_name != "robust"
+    const char* why = view.filter_name != "robust"
                           ? "Auto-tune fits the robust filter's noises: choose the robust filter first."
                           : "Auto-tune fits the noises to a replayed recording (choose a replay file in the Device "
-                            "tab), one run at a time.");
+                            "tab), one run at a time.";
+    ImGui::SetTooltip("%s", why);
+    probe::text("tooltip", why);
   }
   ImGui::EndDisabled();
-  ImGui::SetNextItemWidth(160.0f);
+  ImGui::SetNextItemWidth(emWidth(10.5f));
   ImGui::InputText("##preset", state.preset, sizeof state.preset);
   ImGui::SameLine();
-  if (ImGui::Button("Save preset")) edits.save_preset = std::string(state.preset);
+  if (probedButton("Save preset")) edits.save_preset = std::string(state.preset);
   for (const std::string& name : view.presets) {
     ImGui::SameLine();
-    if (ImGui::SmallButton(name.c_str())) edits.load_preset = name;
+    if (probedSmallButton(name.c_str())) edits.load_preset = name;
   }
   if (!view.status.empty()) ImGui::TextWrapped("%s", view.status.c_str());
+  probe::text("tuning.status", view.status);
+  probe::text("tuning.auto_tune", view.auto_tune_available ? "available" : "unavailable");
 }
 
 }  // namespace armtracker::ui

@@ -2,6 +2,8 @@
 
 #include <imgui.h>
 
+#include "armtracker/ui/ui_probe.hpp"
+
 #include <algorithm>
 #include <cstdio>
 
@@ -47,6 +49,8 @@ void drawLinkBanner(const LinkBanner& banner, float view_width, float display_he
     ImGui::PushTextWrapPos(std::max(200.0f, view_width - 48.0f));
     ImGui::TextUnformatted(banner.text.c_str());
     ImGui::PopTextWrapPos();
+    const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    probe::rect("banner", at.x, at.y, at.x + size.x, at.y + size.y);
   }
   ImGui::End();
   ImGui::PopStyleColor(2);

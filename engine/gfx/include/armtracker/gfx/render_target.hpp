@@ -32,6 +32,9 @@ class RenderTarget {
   int height() const { return height_; }
   int samples() const { return samples_; }  // as the driver made them: it may round up
   GLuint multisampledFramebuffer() const { return msaa_fbo_; }
+  // The single-sample sRGB buffer that resolve() writes and readPixels() reads; a caller may
+  // compose into it directly (blitTo from another target, a UI layer) and read that back.
+  GLuint resolvedFramebuffer() const { return resolve_fbo_; }
   void bind() const;          // draw into the multisampled buffers
   void resolve() const;       // MSAA -> the single-sample sRGB buffer
   void resolve(const PixelRect& rect) const;  // only that rectangle (clamped to the target)

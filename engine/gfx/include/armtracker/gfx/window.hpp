@@ -3,16 +3,22 @@
 // Input is collected into a plain struct per frame so the frame loop, not callbacks, decides
 // what it means (orbit, pan, zoom, presets).
 #include <string>
+#include <vector>
 
 struct GLFWwindow;
 
 namespace armtracker::gfx {
 
+struct KeyPress {
+  int key = 0;        // a GLFW key code
+  bool ctrl = false;  // with Control held
+};
+
 struct WindowInput {
   double cursor_dx = 0.0, cursor_dy = 0.0;  // pixels since the previous frame
   double scroll_y = 0.0;                    // wheel steps since the previous frame
   bool left_drag = false, right_drag = false, middle_drag = false;
-  int key_pressed = 0;  // the last GLFW key pressed this frame (0 for none)
+  std::vector<KeyPress> keys;  // pressed since the previous frame, in order (a slow frame loses none)
 };
 
 class Window {

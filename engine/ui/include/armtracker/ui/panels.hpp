@@ -5,7 +5,8 @@
 // threads or I/O in here. Panel-local widget state (text being typed, the selected plot)
 // lives in XxxPanelState, owned by the app.
 //
-// All four share one window docked at the right edge (panelRect()), one tab each.
+// All four share one window docked at the right edge (panelRect()), one tab each; the 3-D
+// view is drawn beside it, never under it.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -151,9 +152,19 @@ enum class PanelTab { kCalibration, kTuning, kDevice, kRecording };
 struct PanelRect {
   float x = 0, y = 0, width = 0, height = 0;  // pixels, origin top left
 };
-// The column at the right edge the panels occupy in a display of this size: 38 % of the
-// width, at least 320 and at most 460 px (narrower than the figure's side of the frame).
-PanelRect panelRect(int display_width, int display_height);
+// The column's layout, the person's to change: its width (they drag its left edge) and the
+// text size (the A- / A+ tabs; in the window also Ctrl+minus, Ctrl+plus and Ctrl+0).
+struct PanelLayout {
+  float width_px = 0.0f;    // as last dragged; 0 = the default for the display
+  float text_scale = 1.0f;  // [kMinTextScale, kMaxTextScale]; 1 = 15 px text
+};
+inline constexpr float kMinTextScale = 0.75f, kMaxTextScale = 2.5f;
+// One step up (+1) or down (-1) in eighths, clamped to the range; 0 resets to 1.
+float steppedTextScale(float scale, int step);
+// The column at the right edge the panels occupy; the 3-D view has the rest, [0, x). By
+// default 38 % of the width, between 320 and 460 px, times the text scale; a dragged width is
+// kept. Either way at least 240 px wide, and leaving the view at least 240 px.
+PanelRect panelRect(int display_width, int display_height, const PanelLayout& layout = {});
 // Everything the panels show this frame, and what they asked for.
 struct PanelViews {
   CalibrationView calibration;
@@ -172,9 +183,11 @@ struct PanelStates {
   NoisePanelState noise;
   DevicePanelState device;
   RecordingPanelState recording;
+  PanelLayout layout;
   std::optional<PanelTab> select_tab;  // selects this tab on the next frame, then clears
 };
-// Between ImGuiLayer::beginFrame() and endFrame().
+// Between ImGuiLayer::beginFrame() and endFrame(). A drag of the column's edge and the text
+// size tabs change states.layout, which the frame loop lays the next frame out by.
 void drawPanels(const PanelViews& views, PanelEdits& edits, PanelStates& states, int display_width, int display_height);
 
 }  // namespace armtracker::ui

@@ -1,0 +1,14 @@
+#pragma once
+// The panels' widgets that the test probe (ui_probe.hpp) can find: ImGui's own, each followed
+// by probe::item under its visible label (the text before any "##id").
+namespace armtracker::ui {
+
+bool probedButton(const char* label);
+bool probedSmallButton(const char* label);
+// A combo box of `count` options; each option, while the list is open, is an item
+// "<label>: <option>" (ImGui::Combo draws its options where the probe cannot see them).
+bool probedCombo(const char* label, int* current, const char* const options[], int count);
+// A width in multiples of the current font's size, so widgets grow with the text.
+float emWidth(float ems);
+
+}  // namespace armtracker::ui
