@@ -26,10 +26,13 @@ out vec3 tf_normal;
 
 #ifndef SHADOW_PASS
 uniform mat4 u_light_clip_from_world;
+// Per skin joint: how much it is highlighted, in [0, 1] (renderer.hpp, FrameScene::joint_highlight).
+uniform float u_joint_highlight[128];
 out vec3 v_world_position;
 out vec3 v_world_normal;
 out vec2 v_uv0;
 out vec4 v_light_clip;
+out float v_highlight;  // the vertex's skin weight on highlighted joints, in [0, 1]
 #endif
 
 // The cofactor matrix is det(m) times the inverse transpose: it keeps normals normal under
@@ -59,5 +62,8 @@ void main() {
   v_world_normal = normalMatrix(mat3(world_from_vertex)) * a_normal;
   v_uv0 = a_uv0;
   v_light_clip = u_light_clip_from_world * world;
+  v_highlight = u_skinned ? dot(a_weights, vec4(u_joint_highlight[a_joints.x], u_joint_highlight[a_joints.y],
+                                                u_joint_highlight[a_joints.z], u_joint_highlight[a_joints.w]))
+                          : 0.0;
 #endif
 }

@@ -6,6 +6,7 @@ in vec3 v_world_position;
 in vec3 v_world_normal;
 in vec2 v_uv0;
 in vec4 v_light_clip;
+in float v_highlight;  // skin weight on highlighted joints (mesh.vert)
 
 uniform vec4 u_base_color_factor;
 uniform float u_metallic_factor;
@@ -17,6 +18,7 @@ uniform sampler2D u_base_color_texture;          // sRGB texture: sampled as lin
 uniform sampler2D u_metallic_roughness_texture;  // G = roughness, B = metallic
 uniform bool u_alpha_mask;
 uniform float u_alpha_cutoff;
+uniform vec3 u_highlight_color;  // linear RGB
 
 uniform vec3 u_camera_world;
 uniform vec3 u_key_direction;  // unit, from the surface toward the light
@@ -69,6 +71,14 @@ vec3 brdf(vec3 n, vec3 v, vec3 l, vec3 albedo, float metallic, float roughness) 
 void main() {
   vec4 base = u_base_color_factor;
   if (u_has_base_color_texture) base *= texture(u_base_color_texture, v_uv0);
+  // The highlight (the tracked arm) takes over where kHighlightBorder of the surface follows
+  // its joints: one clean line a little below the shoulder, not a tint fading over the chest
+  // (at 0.5 the line would run through the armpit, where the shoulder's blend is widest).
+  // fwidth makes the line one pixel wide, anti-aliased like an edge.
+  const float kHighlightBorder = 0.8;
+  float border_width = max(fwidth(v_highlight), 1e-4);
+  base.rgb = mix(base.rgb, u_highlight_color,
+                 smoothstep(kHighlightBorder - 0.5 * border_width, kHighlightBorder + 0.5 * border_width, v_highlight));
   if (u_alpha_mask && base.a < u_alpha_cutoff) discard;
   float metallic = u_metallic_factor;
   float roughness = u_roughness_factor;

@@ -1,6 +1,6 @@
 #pragma once
-// Helpers for the model tests: the generated figure as one welded triangle mesh (its two
-// primitives share border vertices by position), and a reference linear blend skinning.
+// Helpers for the model tests: the generated figure as one welded triangle mesh (a model's
+// primitives may share border vertices by position), and a reference linear blend skinning.
 #include <array>
 #include <cstdint>
 #include <map>

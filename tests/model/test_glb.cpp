@@ -104,8 +104,9 @@ TEST_CASE("glb: container, accessors, views and skin as glTF 2.0 requires") {
     CHECK(view.count("byteStride") == 0);  // one accessor per view, tightly packed
   }
   auto viewOf = [&](int accessor) { return j["bufferViews"][j["accessors"][accessor]["bufferView"].get<int>()]; };
-  REQUIRE(j["meshes"][0]["primitives"].size() == 2);
-  for (std::size_t p = 0; p < 2; ++p) {
+  // One primitive, one material: the highlight of the tracked arm is the renderer's, either side.
+  REQUIRE(j["meshes"][0]["primitives"].size() == 1);
+  for (std::size_t p = 0; p < model.meshes[0].primitives.size(); ++p) {
     const auto& prim = j["meshes"][0]["primitives"][p];
     const auto& source = model.meshes[0].primitives[p];
     const auto& attributes = prim["attributes"];
@@ -137,8 +138,9 @@ TEST_CASE("glb: container, accessors, views and skin as glTF 2.0 requires") {
   CHECK(skin["joints"].size() == 22);
   CHECK(viewOf(skin["inverseBindMatrices"].get<int>()).count("target") == 0);
   CHECK(j["accessors"][skin["inverseBindMatrices"].get<int>()]["type"] == "MAT4");
-  CHECK(j["materials"][1]["name"] == "tracked_arm");
-  CHECK(j["materials"][1]["pbrMetallicRoughness"]["metallicFactor"] == 0.0);
+  REQUIRE(j["materials"].size() == 1);
+  CHECK(j["materials"][0]["name"] == "skin");
+  CHECK(j["materials"][0]["pbrMetallicRoughness"]["metallicFactor"] == 0.0);
   // The elbow's and wrist's translations read back as the same floats: l_u and l_f exactly.
   for (const auto& node : j["nodes"]) {
     if (node["name"] == "rightLowerArm") CHECK(node["translation"][0].get<float>() == -0.30f);
@@ -152,10 +154,10 @@ TEST_CASE("glb: a model the writer cannot represent is refused with the item and
   m.name = "broken";
   const assets::GltfWriteOptions options;
   SUBCASE("attribute count") {
-    m.meshes[0].primitives[1].normals.pop_back();
-    const auto n = m.meshes[0].primitives[1].positions.size();
+    m.meshes[0].primitives[0].normals.pop_back();
+    const auto n = m.meshes[0].primitives[0].positions.size();
     CHECK_THROWS_WITH_AS(assets::encodeGlb(m, options),
-                         ("broken: mesh 0 primitive 1 has " + std::to_string(n - 1) + " normals, expected " +
+                         ("broken: mesh 0 primitive 0 has " + std::to_string(n - 1) + " normals, expected " +
                           std::to_string(n) + " (one per position)")
                              .c_str(),
                          assets::GltfWriteError);

@@ -21,8 +21,7 @@ void checkClosedOutwardSurface(const assets::Model& m, const std::string& label,
   INFO(label << ": vertices " << mesh.positions.size() << ", triangles " << mesh.triangles.size());
   CHECK(mesh.triangles.size() <= 40000);
   CHECK(mesh.triangles.size() >= 10000);  // fewer could not resolve hands and face
-  // Border vertices duplicated between the two primitives carry identical attributes, so the
-  // material border shows no seam in shading or deformation.
+  // No vertex is duplicated with other attributes (no seam in shading or deformation).
   CHECK(mesh.attribute_mismatches == 0);
 
   // Every directed edge once, and its reverse once: each edge shared by exactly two triangles

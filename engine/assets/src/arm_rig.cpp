@@ -291,4 +291,19 @@ ArmRig findArmRig(const Model& model, ArmSide side, const RigOverrides& override
   return *rig;
 }
 
+std::vector<bool> trackedArmNodes(const Model& model, const ArmRig& rig) {
+  std::vector<bool> tracked(model.nodes.size(), false);
+  if (rig.upper_arm < 0 || static_cast<std::size_t>(rig.upper_arm) >= model.nodes.size()) return tracked;
+  // An explicit stack, not recursion: a fuzzed file may nest thousands of nodes.
+  std::vector<int> pending{rig.upper_arm};
+  while (!pending.empty()) {
+    const int node = pending.back();
+    pending.pop_back();
+    if (tracked[static_cast<std::size_t>(node)]) continue;
+    tracked[static_cast<std::size_t>(node)] = true;
+    for (int child : model.nodes[static_cast<std::size_t>(node)].children) pending.push_back(child);
+  }
+  return tracked;
+}
+
 }  // namespace armtracker::assets

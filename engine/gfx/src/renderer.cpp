@@ -1,6 +1,7 @@
 #include "armtracker/gfx/renderer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -182,6 +183,16 @@ void Renderer::drawModel(const FrameScene& scene, const ShaderProgram& program, 
                                       : glm::mat4(1.0f);
     setMat4(program, "u_world_from_mesh", scene.world_from_model * node_global);
     glUniform1i(program.uniform("u_skinned"), skinned ? 1 : 0);
+    if (!depth_only) {
+      // Every joint set, so a skin without highlights never shows the previous draw's.
+      std::array<float, si::kMaxJoints> highlight{};
+      if (skinned && static_cast<std::size_t>(draw.skin) < scene.joint_highlight.size()) {
+        const auto& weights = scene.joint_highlight[draw.skin];
+        std::copy_n(weights.begin(), std::min(weights.size(), si::kMaxJoints), highlight.begin());
+      }
+      glUniform1fv(program.uniform("u_joint_highlight"), static_cast<GLsizei>(highlight.size()), highlight.data());
+      setVec3(program, "u_highlight_color", scene.highlight_color);
+    }
     for (const GpuPrimitive& primitive : scene.gpu_model->meshes()[draw.mesh]) {
       if (!depth_only) {
         const assets::Material fallback;

@@ -10,7 +10,6 @@
 #include "armtracker/model/mesh_decimation.hpp"
 #include "armtracker/model/skeleton.hpp"
 #include "armtracker/model/skin_weights.hpp"
-#include "armtracker/model/surface_split.hpp"
 #include "armtracker/model/surface_nets.hpp"
 
 namespace armtracker::model {
@@ -35,16 +34,6 @@ std::vector<double> weightFalloffs(const BodyProportions& body) {
   }
   for (Joint j : {Joint::kLeftLowerArm, Joint::kRightLowerArm}) falloff_m[static_cast<int>(j)] = 0.05 * scale_m;
   return falloff_m;
-}
-
-// Where the tracked arm's material begins: where 80% of a vertex follows the arm's bones, a
-// little below the shoulder joint. At 50% the border ran through the armpit's widest blend,
-// where hanging the arm squeezes the cut's small triangles until they turn over.
-constexpr double kTrackedBorder = 0.8;
-
-bool isTrackedArm(int joint) {
-  return joint == static_cast<int>(Joint::kRightUpperArm) || joint == static_cast<int>(Joint::kRightLowerArm) ||
-         joint == static_cast<int>(Joint::kRightHand);
 }
 
 // Fewer triangles where the surface is flat or bends one way only (mesh_decimation.hpp), within
@@ -175,48 +164,24 @@ assets::Model makeHumanModel(const HumanParams& params) {
   model.skins.push_back(skin);
   model.scene_roots = {0, 1};
 
-  // The surface cut along the line where kTrackedBorder of a vertex follows the tracked arm:
-  // the body on one side, the tracked arm on the other.
-  std::vector<VertexInfluences>& influences = skinned.influences;
-  const std::size_t vertex_count = surface.positions_m.size();
-  std::vector<double> tracked_weight(vertex_count, 0.0);
-  for (std::size_t v = 0; v < vertex_count; ++v) {
-    for (int s = 0; s < 4; ++s) {
-      if (isTrackedArm(influences[v].joint[s])) tracked_weight[v] += influences[v].weight[s];
-    }
-  }
-  const SplitMesh split = splitAlongLevel(surface.positions_m, surface.triangles, tracked_weight, kTrackedBorder);
-  std::vector<glm::dvec3> positions_m = surface.positions_m;
-  for (const EdgeCut& cut : split.cuts) {
-    positions_m.push_back((1.0 - cut.t) * surface.positions_m[cut.a] + cut.t * surface.positions_m[cut.b]);
-    influences.push_back(blendInfluences(influences[cut.a], influences[cut.b], cut.t));
-  }
+  // One primitive, one material: which arm is highlighted is the renderer's choice at run
+  // time (view/arm_view.hpp), by the skin weights, so the file holds no tracked side.
   assets::Mesh mesh;
   mesh.name = "human";
-  mesh.primitives.resize(2);
-  for (int p = 0; p < 2; ++p) {
-    std::vector<std::int64_t> remap(positions_m.size(), -1);
-    assets::Primitive& prim = mesh.primitives[p];
-    prim.material = p;
-    for (const auto& tri : split.parts[p]) {
-      for (std::uint32_t v : tri) {
-        if (remap[v] < 0) {
-          remap[v] = static_cast<std::int64_t>(prim.positions.size());
-          prim.positions.push_back(glm::vec3(positions_m[v]));
-          prim.normals.push_back(glm::normalize(glm::vec3(shape.normal(positions_m[v]))));
-          const auto& inf = influences[v];
-          prim.joints0.push_back(glm::u16vec4(inf.joint[0], inf.joint[1], inf.joint[2], inf.joint[3]));
-          prim.weights0.push_back(glm::vec4(inf.weight[0], inf.weight[1], inf.weight[2], inf.weight[3]));
-        }
-        prim.indices.push_back(static_cast<std::uint32_t>(remap[v]));
-      }
-    }
+  assets::Primitive& prim = mesh.primitives.emplace_back();
+  prim.material = 0;
+  for (std::size_t v = 0; v < surface.positions_m.size(); ++v) {
+    prim.positions.push_back(glm::vec3(surface.positions_m[v]));
+    prim.normals.push_back(glm::normalize(glm::vec3(shape.normal(surface.positions_m[v]))));
+    const VertexInfluences& inf = skinned.influences[v];
+    prim.joints0.push_back(glm::u16vec4(inf.joint[0], inf.joint[1], inf.joint[2], inf.joint[3]));
+    prim.weights0.push_back(glm::vec4(inf.weight[0], inf.weight[1], inf.weight[2], inf.weight[3]));
   }
+  for (const auto& tri : surface.triangles) prim.indices.insert(prim.indices.end(), tri.begin(), tri.end());
   model.meshes.push_back(mesh);
-  // Linear base colours: a light neutral skin for the body, a saturated orange for the tracked
-  // arm so that it reads at a glance against the body and a grey background.
+  // Linear base colour: a light neutral skin, against which the renderer's orange highlight of
+  // the tracked arm reads at a glance.
   model.materials.push_back(material("skin", {0.62f, 0.50f, 0.43f, 1.0f}));
-  model.materials.push_back(material("tracked_arm", {0.95f, 0.30f, 0.04f, 1.0f}));
   return model;
 }
 

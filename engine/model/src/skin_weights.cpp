@@ -57,21 +57,4 @@ VertexInfluences skinInfluences(const std::vector<double>& joint_distance_m, con
   return keepFour(std::move(raw));
 }
 
-VertexInfluences blendInfluences(const VertexInfluences& a, const VertexInfluences& b, double t) {
-  std::vector<Raw> raw;
-  auto add = [&](int joint, double w) {
-    if (w <= 0.0) return;
-    for (auto& r : raw) {
-      if (r.joint == joint) {
-        r.weight += w;
-        return;
-      }
-    }
-    raw.push_back({w, joint});
-  };
-  for (int k = 0; k < 4; ++k) add(a.joint[k], (1.0 - t) * a.weight[k]);
-  for (int k = 0; k < 4; ++k) add(b.joint[k], t * b.weight[k]);
-  return keepFour(std::move(raw));
-}
-
 }  // namespace armtracker::model

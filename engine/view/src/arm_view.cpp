@@ -30,6 +30,11 @@ ArmView::ArmView(const std::filesystem::path& model_file, const ArmGeometry& geo
 ArmView::ArmView(assets::Model model, const ArmGeometry& geometry, const assets::RigOverrides& overrides)
     : model_(std::move(model)), geometry_(geometry) {
   rig_ = assets::findArmRig(model_, geometry_.side, overrides);
+  const std::vector<bool> tracked = assets::trackedArmNodes(model_, rig_);
+  for (const assets::Skin& skin : model_.skins) {
+    auto& highlight = joint_highlight_.emplace_back();
+    for (int node : skin.joints) highlight.push_back(tracked[static_cast<std::size_t>(node)] ? 1.0f : 0.0f);
+  }
   retargeter_ = std::make_unique<assets::ArmRetargeter>(model_, rig_, geometry_);
   gpu_model_ = std::make_unique<gfx::GpuModel>(model_);
   // The floor and the figure's height from the rest pose's skinned vertices.
@@ -86,6 +91,7 @@ gfx::FrameScene ArmView::scene(const ArmPoseSample& now, const std::vector<ArmPo
   for (std::size_t s = 0; s < model_.skins.size(); ++s) {
     scene.joint_matrices.push_back(assets::jointMatrices(model_, static_cast<int>(s), scene.node_globals));
   }
+  if (options.highlight_tracked_arm) scene.joint_highlight = joint_highlight_;
   scene.camera = camera;
   scene.floor_height_m = floor_height_m_;
   if (options.trails && !history.empty()) {

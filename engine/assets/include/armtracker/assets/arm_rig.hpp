@@ -19,6 +19,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "armtracker/assets/model.hpp"
 #include "armtracker/kinematics/arm_kinematics.hpp"
@@ -50,5 +51,10 @@ RigOverrides parseRigOverrides(std::string_view text, std::string_view display_n
 // Throws AssetError when no arm is found, listing what each method found, or when an override
 // names no node or the chain's order is wrong.
 ArmRig findArmRig(const Model& model, ArmSide side, const RigOverrides& overrides = {});
+
+// Per node of `model`: whether it moves with the tracked arm, i.e. it is the rig's upper arm or
+// lies below it (forearm, hand, fingers, twist helpers). The clavicle is not part of it: it
+// stays at bind. What the renderer highlights (view/arm_view.hpp).
+std::vector<bool> trackedArmNodes(const Model& model, const ArmRig& rig);
 
 }  // namespace armtracker::assets

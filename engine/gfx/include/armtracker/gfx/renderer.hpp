@@ -52,6 +52,14 @@ struct FrameScene {
   glm::mat4 world_from_model{1.0f};
   std::vector<glm::mat4> node_globals;                // model_from_node of the posed model
   std::vector<std::vector<glm::mat4>> joint_matrices;  // per skin: model_from_joint * inverse bind
+  // Per skin, per joint: how much a vertex bound to that joint is highlighted, in [0, 1]; a
+  // skin with no entry (or fewer entries than joints) has none on the missing joints. pbr.frag
+  // sums a vertex's skin weights times these and shows highlight_color where the sum passes
+  // 0.8 (the tracked arm: view/arm_view.hpp).
+  std::vector<std::vector<float>> joint_highlight;
+  // Linear RGB, in place of the base colour: a saturated orange that reads at a glance against
+  // skin, the floor and the grey background.
+  glm::vec3 highlight_color{0.95f, 0.30f, 0.04f};
   std::vector<Trail> trails;
   std::vector<Marker> markers;
   std::optional<glm::mat4> gizmo_world_from_sensor;  // sensor axes (x red, y green, z blue)

@@ -17,7 +17,7 @@ inline constexpr unsigned kLineColor = 1;     // vec4, linear RGBA
 // The std140 block of joint matrices and its binding point.
 inline constexpr const char* kJointsBlock = "Joints";
 inline constexpr unsigned kJointsBinding = 0;
-inline constexpr std::size_t kMaxJoints = 128;  // u_joint_matrices[128] in mesh.vert
+inline constexpr std::size_t kMaxJoints = 128;  // u_joint_matrices[128] and u_joint_highlight[128] in mesh.vert
 
 // Texture units.
 inline constexpr int kBaseColorUnit = 0;

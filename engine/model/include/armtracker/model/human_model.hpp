@@ -6,11 +6,9 @@
 //   nodes 1..22: the joints in Joint order (node = joint + 1), VRM humanoid names, rest
 //     rotations identity (skeleton.hpp); skin 0 lists them in that order, so a JOINTS_0 value
 //     is the Joint enum value; skin.skeleton = hips.
-//   mesh 0: two primitives over one closed surface: 0 = the body (material 0 "skin"), 1 = the
-//     tracked right arm (material 1 "tracked_arm": upper arm, forearm, hand), so the renderer
-//     shows the tracked segments in their own colour. The border is cut along a smooth line
-//     (surface_split.hpp) just below the shoulder; its vertices are duplicated with identical
-//     attributes.
+//   mesh 0: one primitive, the closed surface, material 0 "skin". Neither arm has a colour
+//     of its own: the renderer highlights the tracked arm, either side, by its skin weights
+//     (view/arm_view.hpp).
 #include <string>
 
 #include "armtracker/assets/model.hpp"

@@ -20,8 +20,4 @@ struct VertexInfluences {
 // four largest before normalising, so dropping it does not make the weights jump.
 VertexInfluences skinInfluences(const std::vector<double>& joint_distance_m, const std::vector<double>& falloff_m);
 
-// The influences of the point (1 − t)·a + t·b on the edge between two vertices: the joints' weights
-// interpolated, then the four largest kept the same continuous way as above.
-VertexInfluences blendInfluences(const VertexInfluences& a, const VertexInfluences& b, double t);
-
 }  // namespace armtracker::model

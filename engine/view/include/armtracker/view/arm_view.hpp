@@ -32,6 +32,9 @@ struct ArmViewOptions {
   bool trails = true;
   double trail_seconds = 4.0;  // history drawn, and the age at which a point has faded out
   bool sensor_gizmo = true;
+  // The tracked arm (the rig's upper arm and every joint below it: forearm, hand, fingers)
+  // drawn in the scene's highlight colour, on whichever side is tracked, for any rigged model.
+  bool highlight_tracked_arm = true;
 };
 
 class ArmView {
@@ -69,6 +72,7 @@ class ArmView {
   assets::Model model_;
   ArmGeometry geometry_;
   assets::ArmRig rig_;
+  std::vector<std::vector<float>> joint_highlight_;  // per skin, per joint: 1 = the tracked arm's
   std::unique_ptr<assets::ArmRetargeter> retargeter_;
   std::unique_ptr<gfx::GpuModel> gpu_model_;
   float floor_height_m_ = 0.0f;
