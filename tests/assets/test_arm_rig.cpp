@@ -128,6 +128,24 @@ TEST_CASE("arm rig: the sample models' unnamed arms by hierarchy") {
   }
 }
 
+TEST_CASE("arm rig: the tracked arm's nodes are its upper arm and all below it, on that side only") {
+  const assets::Model model = test::humanoid(test::kVrmNames);
+  for (int s = 0; s < 2; ++s) {
+    CAPTURE(s);
+    const assets::ArmRig rig = assets::findArmRig(model, s == 0 ? ArmSide::kRight : ArmSide::kLeft);
+    const std::vector<bool> tracked = assets::trackedArmNodes(model, rig);
+    REQUIRE(tracked.size() == model.nodes.size());
+    // humanoid(): upper arm, lower arm, hand, then the finger, in consecutive nodes.
+    const int finger = HumanoidNodes::kHand[s] + 1;
+    REQUIRE(model.nodes[static_cast<std::size_t>(finger)].parent == HumanoidNodes::kHand[s]);
+    for (std::size_t n = 0; n < model.nodes.size(); ++n) {
+      CAPTURE(model.nodes[n].name);
+      const bool arm = static_cast<int>(n) >= HumanoidNodes::kUpperArm[s] && static_cast<int>(n) <= finger;
+      CHECK(tracked[n] == arm);  // not the clavicle, the other arm, the head or the legs
+    }
+  }
+}
+
 TEST_CASE("arm rig: overrides from a file or a struct replace discovery") {
   const assets::Model model = test::humanoid(test::kUnnamed);
   const assets::RigOverrides parsed = assets::parseRigOverrides(

@@ -8,7 +8,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <string>
 
+#include "armtracker/assets/arm_rig.hpp"
 #include "armtracker/conventions.hpp"
 #include "armtracker/gfx/image_io.hpp"
 #include "armtracker/gfx/render_target.hpp"
@@ -53,8 +55,8 @@ glm::ivec2 project(const Shot& shot, glm::vec3 world) {
           static_cast<int>(std::lround((0.5f - ndc.y * 0.5f) * static_cast<float>(shot.image.height)))};
 }
 
-// The tracked arm's material is saturated orange (assets/models/README.md); skin, floor and
-// background are near-grey. Saturation separates them robustly under any lighting.
+// The tracked arm's highlight is saturated orange (gfx::FrameScene::highlight_color); skin,
+// floor and background are near-grey. Saturation separates them robustly under any lighting.
 bool isTrackedArm(const std::uint8_t* rgba) {
   const int r = rgba[0], g = rgba[1], b = rgba[2];
   return r > 90 && r - b > 60 && r >= g;
@@ -79,7 +81,103 @@ view::ArmPoseSample pose(double angle_deg, Eigen::Vector3d axis_G, double elbow_
   return s;
 }
 
+// How many tracked-arm pixels lie on the tracked side of the figure's centre line (x_mid in
+// pixels) and how many on the other.
+struct OrangeBySide {
+  int tracked_side = 0;
+  int other_side = 0;
+};
+
+OrangeBySide orangeBySide(const gfx::Image8& image, int x_mid, bool tracked_on_left_of_image) {
+  OrangeBySide count;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      if (!isTrackedArm(image.pixel(x, y))) continue;
+      ((x < x_mid) == tracked_on_left_of_image ? count.tracked_side : count.other_side)++;
+    }
+  }
+  return count;
+}
+
+// The model tracked on `side`, in a T-pose with the elbow flexed 30°, seen from the front:
+// the orange is on the tracked arm (at its elbow and wrist, on its half of the image) and
+// nowhere on the other arm (not at its elbow or wrist, not on its half).
+void checkHighlightOnTrackedSide(const std::filesystem::path& model_file, ArmSide side) {
+  test::GlFixture gl;
+  gfx::Renderer renderer;
+  ArmGeometry geometry;
+  geometry.side = side;
+  const view::ArmView arm_view(model_file, geometry);
+  gfx::OrbitCamera camera = arm_view.defaultCamera();
+  camera.applyPreset(gfx::CameraPreset::kFront, side == ArmSide::kRight);
+  const view::ArmPoseSample sample = pose(0, Eigen::Vector3d::UnitZ(), 30);
+  gfx::RenderTarget target(640, 360, 4);
+  view::ArmViewOptions options;
+  options.trails = false;
+  options.sensor_gizmo = false;
+  renderer.draw(arm_view.scene(sample, {}, camera, options), target);
+  renderer.resolve(target);
+  const Shot shot{target.readPixels(), camera.clipFromWorld(640.0f / 360.0f)};
+
+  const assets::ArmRig other = assets::findArmRig(arm_view.model(), side == ArmSide::kRight ? ArmSide::kLeft : ArmSide::kRight);
+  const glm::ivec2 shoulder = project(shot, arm_view.shoulderWorld());
+  const glm::ivec2 other_shoulder = project(shot, arm_view.renderedJointWorld(sample, other.upper_arm));
+  const glm::ivec2 elbow = project(shot, arm_view.elbowWorld(sample));
+  const glm::ivec2 wrist = project(shot, arm_view.wristWorld(sample));
+  const glm::ivec2 other_elbow = project(shot, arm_view.renderedJointWorld(sample, other.lower_arm));
+  const glm::ivec2 other_wrist = project(shot, arm_view.renderedJointWorld(sample, other.hand));
+  const int x_mid = (shoulder.x + other_shoulder.x) / 2;
+  const OrangeBySide count = orangeBySide(shot.image, x_mid, wrist.x < x_mid);
+  const std::string label = model_file.filename().string() + (side == ArmSide::kRight ? ", right" : ", left");
+  MESSAGE(label << " arm tracked: centre x " << x_mid << ", orange pixels " << count.tracked_side << " on the tracked side, "
+                << count.other_side << " on the other");
+  INFO(label);
+  // The arms are on opposite halves of the image, or the halves say nothing.
+  REQUIRE((wrist.x < x_mid) != (other_wrist.x < x_mid));
+  CHECK(armNear(shot.image, elbow, 1));
+  CHECK(armNear(shot.image, wrist, 1));
+  CHECK_FALSE(armNear(shot.image, other_elbow, 3));
+  CHECK_FALSE(armNear(shot.image, other_wrist, 3));
+  // A highlighted upper arm, forearm and hand cover some 1200 pixels at 640x360 (a figure about
+  // 270 px tall); the elbow and wrist checks above cover a few dozen. The other half has skin,
+  // floor and background only, none of them orange.
+  CHECK(count.tracked_side > 600);
+  CHECK(count.other_side == 0);
+}
+
 }  // namespace
+
+TEST_CASE("the tracked arm is highlighted on its side only: human.glb, left and right") {
+  checkHighlightOnTrackedSide(view::defaultModelPath(), ArmSide::kLeft);
+  checkHighlightOnTrackedSide(view::defaultModelPath(), ArmSide::kRight);
+}
+
+TEST_CASE("the tracked arm is highlighted on its side only: a third-party model (CesiumMan), left and right") {
+  const std::filesystem::path file = std::filesystem::path(ARMTRACKER_SHARED_DIR) / "data" / "models" / "CesiumMan" / "CesiumMan.gltf";
+  if (!std::filesystem::exists(file)) {
+    MESSAGE("skipped: " << file << " is absent (the shared data is not on this machine)");
+    return;
+  }
+  checkHighlightOnTrackedSide(file, ArmSide::kLeft);
+  checkHighlightOnTrackedSide(file, ArmSide::kRight);
+}
+
+TEST_CASE("with the highlight turned off, no pixel of the figure is orange") {
+  Scene scene;
+  gfx::RenderTarget target(640, 360, 4);
+  view::ArmViewOptions options;
+  options.trails = false;
+  options.sensor_gizmo = false;
+  options.highlight_tracked_arm = false;
+  scene.renderer.draw(scene.arm_view.scene(pose(0, Eigen::Vector3d::UnitZ(), 30), {}, scene.camera, options), target);
+  scene.renderer.resolve(target);
+  const gfx::Image8 image = target.readPixels();
+  int orange = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) orange += isTrackedArm(image.pixel(x, y));
+  }
+  CHECK(orange == 0);
+}
 
 TEST_CASE("the wrist of eqs. (5)-(8) projects onto the rendered hand, in several poses") {
   Scene scene;
