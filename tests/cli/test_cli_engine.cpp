@@ -1,5 +1,6 @@
 // The engine's commands end to end: screenshot and view (headless EGL, and a real window
-// under Xvfb), their files and their errors.
+// under Xvfb), their files and their errors. The panels' flows in the real window are in
+// tests/window.
 #include <doctest/doctest.h>
 
 #include <array>
@@ -88,64 +89,6 @@ TEST_CASE("view without a display renders the simulator headless and writes a co
   // Two 160x90 frames side by side with 4-pixel gutters.
   CHECK(pngSize(sheet) == std::make_pair(2u * 160u + 3u * 4u, 90u + 2u * 4u));
   CHECK(r.output.find("pipeline: simulator") != std::string::npos);
-}
-
-// Mean colour (r, g, b in [0, 1]) of a region of a PNG, by ImageMagick's convert.
-std::array<double, 3> meanColour(const fs::path& png, int x, int y, int w, int h) {
-  const std::string command = "convert " + png.string() + " -crop " + std::to_string(w) + "x" + std::to_string(h) + "+" +
-                              std::to_string(x) + "+" + std::to_string(y) +
-                              " +repage -resize 1x1! -format '%[fx:r] %[fx:g] %[fx:b]' info:";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<double, 3> rgb{-1.0, -1.0, -1.0};
-  if (pipe == nullptr) return rgb;
-  if (std::fscanf(pipe, "%lf %lf %lf", &rgb[0], &rgb[1], &rgb[2]) != 3) rgb = {-1.0, -1.0, -1.0};
-  pclose(pipe);
-  return rgb;
-}
-
-TEST_CASE("view in a real window: a device that stops gets the red link-lost banner; P (a real key) hides the panels") {
-  if (!haveXvfb() || std::system("command -v xdotool >/dev/null 2>&1 && command -v import >/dev/null 2>&1") != 0) {
-    MESSAGE("skipped: needs xvfb-run, xdotool and ImageMagick's import (apt-get install xvfb xauth xdotool imagemagick)");
-    return;
-  }
-  TempDir dir;
-  const std::string exe = ARMTRACKER_EXE;
-  // One X session: a virtual device that streams 4 s and stops, the viewer on it, then the
-  // screen as a person sees it; the mouse over the figure and P pressed, then the screen again.
-  const fs::path script = dir.write("drive.sh",
-      "set -u\n"
-      "D=" + dir.operator/("").string() + "\n"
-      + exe + " virtual-device --seconds 4 --link $D/tty > $D/vd.log 2>&1 &\n"
-      "sleep 0.5\n"
-      + exe + " view --device $D/tty --size 1280x720 --seconds 40 > $D/view.log 2>&1 &\n"
-      "VIEW=$!\n"
-      "for i in $(seq 200); do xdotool search --name '^armtracker$' >/dev/null 2>&1 && break; sleep 0.1; done\n"
-      "sleep 8\n"
-      "import -window root $D/lost.png\n"
-      "xdotool mousemove 300 400\n"
-      "sleep 0.3\n"
-      "xdotool key p\n"
-      "sleep 2\n"
-      "import -window root $D/hidden.png\n"
-      "kill $VIEW; wait $VIEW\n");
-  const int status = std::system(("xvfb-run -a -s '-screen 0 1280x720x24' bash " + script.string() + " > " +
-                                   (dir / "drive.log").string() + " 2>&1").c_str());
-  std::ifstream view_log(dir / "view.log");
-  INFO(std::string((std::istreambuf_iterator<char>(view_log)), std::istreambuf_iterator<char>()));
-  CHECK(WIFEXITED(status));
-  REQUIRE(fs::exists(dir / "lost.png"));
-  REQUIRE(fs::exists(dir / "hidden.png"));
-  // With the panels (the right 460 px), the view is 820 px wide: the banner is centred at 410.
-  const auto banner = meanColour(dir / "lost.png", 330, 20, 160, 16);
-  INFO("banner mean rgb " << banner[0] << " " << banner[1] << " " << banner[2]);
-  CHECK(banner[0] > banner[1] + 0.25);  // red: (0.75, 0.12, 0.10) under white text
-  // P hid the panels: their dark column shows the scene now, and the banner is centred at 640.
-  const auto column_before = meanColour(dir / "lost.png", 900, 300, 300, 300);
-  const auto column_after = meanColour(dir / "hidden.png", 900, 300, 300, 300);
-  INFO("panel column mean r before " << column_before[0] << ", after " << column_after[0]);
-  CHECK(column_after[0] > column_before[0] + 0.1);
-  const auto moved = meanColour(dir / "hidden.png", 560, 20, 160, 16);
-  CHECK(moved[0] > moved[1] + 0.25);
 }
 
 TEST_CASE("view opens a real window under Xvfb and tracks the simulator in it") {

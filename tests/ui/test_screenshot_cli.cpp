@@ -1,5 +1,5 @@
-// `armtracker screenshot --panels` end to end: the real executable renders the arm with and
-// without the panels; they differ inside the docked column and nowhere else.
+// `armtracker screenshot --panels` end to end: the real executable renders the arm with the
+// panels docked beside the view, and the view is exactly the screenshot of its size.
 #include <doctest/doctest.h>
 #include <stb_image.h>
 
@@ -36,7 +36,7 @@ Png readPng(const std::filesystem::path& file) {
 
 }  // namespace
 
-TEST_CASE("screenshot --panels draws the panels in their column and leaves the rest of the frame alone") {
+TEST_CASE("screenshot --panels docks the panels beside the view: the view is the plain screenshot of the narrower size") {
   const std::filesystem::path model = modelFile();
   if (model.empty()) {
     MESSAGE("skipped: no human model (assets/models/human.glb is made by `armtracker make-model`; or set ARMTRACKER_MODEL)");
@@ -44,32 +44,34 @@ TEST_CASE("screenshot --panels draws the panels in their column and leaves the r
   }
   const std::filesystem::path dir = std::filesystem::path(ARMTRACKER_BINARY_DIR) / "ui-test-screenshots";
   std::filesystem::create_directories(dir);
-  const std::string base = std::string(ARMTRACKER_EXE) + " screenshot --quat 1,0,0,0 --elbow 20 --size 800x450 --model '" +
-                           model.string() + "' --out ";
-  REQUIRE(std::system((base + "'" + (dir / "plain.png").string() + "' 2>/dev/null").c_str()) == 0);
-  REQUIRE(std::system((base + "'" + (dir / "panels.png").string() + "' --panels 2>/dev/null").c_str()) == 0);
-  const Png plain = readPng(dir / "plain.png"), panels = readPng(dir / "panels.png");
-  REQUIRE(plain.width == 800);
-  REQUIRE(panels.width == 800);
   const ui::PanelRect rect = ui::panelRect(800, 450);
-  std::size_t inside = 0, inside_changed = 0, outside_changed = 0;
+  const int view_width = static_cast<int>(rect.x);
+  REQUIRE(view_width == 480);  // 320 px of panels
+  const std::string base = std::string(ARMTRACKER_EXE) + " screenshot --quat 1,0,0,0 --elbow 20 --model '" + model.string() +
+                           "' --out ";
+  REQUIRE(std::system((base + "'" + (dir / "view.png").string() + "' --size 480x450 2>/dev/null").c_str()) == 0);
+  REQUIRE(std::system((base + "'" + (dir / "panels.png").string() + "' --size 800x450 --panels 2>/dev/null").c_str()) == 0);
+  const Png view = readPng(dir / "view.png"), panels = readPng(dir / "panels.png");
+  REQUIRE(view.width == view_width);
+  REQUIRE(panels.width == 800);
+  std::size_t view_changed = 0, column = 0, column_dark = 0;
   for (int y = 0; y < 450; ++y) {
     for (int x = 0; x < 800; ++x) {
-      const std::size_t i = (static_cast<std::size_t>(y) * 800 + x) * 4;
-      const bool changed = plain.rgba[i] != panels.rgba[i] || plain.rgba[i + 1] != panels.rgba[i + 1] ||
-                           plain.rgba[i + 2] != panels.rgba[i + 2];
-      if (x >= static_cast<int>(rect.x)) {
-        ++inside;
-        inside_changed += changed;
+      const unsigned char* p = &panels.rgba[(static_cast<std::size_t>(y) * 800 + x) * 4];
+      if (x < view_width) {
+        const unsigned char* v = &view.rgba[(static_cast<std::size_t>(y) * view_width + x) * 4];
+        view_changed += p[0] != v[0] || p[1] != v[1] || p[2] != v[2];
       } else {
-        outside_changed += changed;
+        ++column;
+        column_dark += p[0] < 40 && p[1] < 40 && p[2] < 40;  // the opaque dark background, or text on it
       }
     }
   }
-  // The scene itself renders identically twice (llvmpipe is deterministic), so any change
-  // outside the column would be the panels leaking out of it.
-  CHECK(outside_changed == 0);
-  CHECK(static_cast<double>(inside_changed) > 0.9 * static_cast<double>(inside));
+  // The scene renders identically twice (llvmpipe is deterministic): the docked view is the
+  // narrower screenshot pixel for pixel, nothing of the panels leaks into it, and the column
+  // is the panels' own opaque background (the figure never shows through it).
+  CHECK(view_changed == 0);
+  CHECK(static_cast<double>(column_dark) > 0.6 * static_cast<double>(column));
 }
 
 }  // namespace armtracker

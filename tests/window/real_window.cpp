@@ -53,7 +53,8 @@ std::optional<std::string> missingWindowTools() {
   return std::nullopt;
 }
 
-RealWindow::RealWindow(const fs::path& dir, const std::string& view_args, int width, int height) : dir_(dir) {
+RealWindow::RealWindow(const fs::path& dir, const std::string& view_args, int width, int height)
+    : dir_(dir), width_(width), height_(height) {
   // Xvfb picks a free display and writes its number to the pipe (-displayfd).
   int fds[2];
   if (::pipe(fds) != 0) throw std::runtime_error("real window: pipe failed");
@@ -177,8 +178,19 @@ void RealWindow::clickAt(double x, double y) {
   waitFrames(3);
 }
 
+std::array<double, 4> RealWindow::reveal(const std::string& name) {
+  auto r = item(name);
+  for (int step = 0; step < 60 && (r[1] < 0.0 || r[3] > height_); ++step) {
+    xdotool("mousemove --sync " + std::to_string(std::lround(0.5 * (r[0] + r[2]))) + " " + std::to_string(height_ / 2));
+    xdotool(std::string("click ") + (r[3] > height_ ? "5" : "4"));  // wheel down / up
+    waitFrames(2);
+    r = item(name);
+  }
+  return r;
+}
+
 void RealWindow::click(const std::string& name) {
-  const auto r = item(name);
+  const auto r = reveal(name);
   clickAt(0.5 * (r[0] + r[2]), 0.5 * (r[1] + r[3]));
 }
 

@@ -45,7 +45,10 @@ class RealWindow {
   // throws when it is not within 10 s.
   std::array<double, 4> item(const std::string& name);
 
-  // Real input (xdotool) at the widget's centre, or at a point of the screen.
+  // Scrolls the wheel over the widget's column until it is wholly on the screen, as a person
+  // scrolls to a button below the fold; returns its rectangle then.
+  std::array<double, 4> reveal(const std::string& name);
+  // Real input (xdotool) at the widget's centre (revealed first), or at a point of the screen.
   void click(const std::string& name);
   void clickAt(double x, double y);
   void drag(double x0, double y0, double x1, double y1);
@@ -69,6 +72,7 @@ class RealWindow {
   void xdotool(const std::string& arguments) const;
   std::filesystem::path dir_;
   std::string display_;
+  int width_ = 0, height_ = 0;
   pid_t xvfb_ = -1, viewer_ = -1;
   std::optional<int> exit_status_;
 };

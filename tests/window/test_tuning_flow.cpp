@@ -15,6 +15,7 @@ TEST_CASE("window: Tuning: widgets fit the column, a slider moved by the mouse i
   const nlohmann::json probe = w.probe();
   const double left = w.number("panel.x"), right = left + w.number("panel.width");
   for (const auto& [name, rect] : probe["items"].items()) {
+    if (rect[2].get<double>() <= left) continue;  // over the view (the banner), not in the column
     CAPTURE(name);
     CHECK(rect[0].get<double>() >= left - 0.5);
     CHECK(rect[2].get<double>() <= right + 0.5);
@@ -34,11 +35,12 @@ TEST_CASE("window: Tuning: widgets fit the column, a slider moved by the mouse i
 
   // Auto-tune needs a replayed recording: greyed on the simulator, and hovering says why.
   CHECK(w.text("tuning.auto_tune") == "unavailable");
-  const auto button = w.item("Auto-tune on the recording");
+  const auto button = w.reveal("Auto-tune on the recording");
   w.moveTo(0.5 * (button[0] + button[2]), 0.5 * (button[1] + button[3]));
   CHECK(w.waitForText("tooltip", "replayed recording", 5.0));
 
   // The simulator knows the truth: the error plot shows it.
+  w.reveal("plot");  // back up
   w.click("plot");
   w.click("plot: error vs truth");
   CHECK(w.waitForText("tuning.truth", "yes", 5.0));

@@ -83,25 +83,25 @@ NisMeter nisMeter(const tuning::NisWindowStats& stats, int dof) {
 }
 
 void drawNoisePanel(const FilterView& view, FilterEdits& edits, NoisePanelState& state) {
-  ImGui::Text("Filter: %s   config v%llu (applied v%llu)", view.filter_name.c_str(),
+  ImGui::TextWrapped("Filter: %s   config v%llu (applied v%llu)", view.filter_name.c_str(),
               static_cast<unsigned long long>(view.submitted_version), static_cast<unsigned long long>(view.applied_version));
   probe::number("tuning.submitted_version", static_cast<double>(view.submitted_version));
   probe::number("tuning.applied_version", static_cast<double>(view.applied_version));
   if (view.filter_name == "robust") {
-    ImGui::TextUnformatted("Consistency (mean NIS should equal its dof):");
+    ImGui::TextWrapped("Consistency (mean NIS should equal its dof):");
     meterRow("accel", view.accel_nis, 2);
     meterRow("mag", view.mag_nis, 1);
   } else if (view.filter_name == "paper") {
-    ImGui::TextUnformatted("Joint NIS of eq. (4): dof = rows used (9 with every sensor).");
+    ImGui::TextWrapped("Joint NIS of eq. (4): dof = rows used (9 with every sensor).");
   }
   static constexpr const char* kPlots[] = {"NIS", "raw gyro (rad/s)", "raw accel (m/s^2)", "raw mag (uT)",
                                            "heading innovation (rad)", "error vs truth"};
   probedCombo("plot", &state.plot, kPlots, IM_ARRAYSIZE(kPlots));
   switch (state.plot) {
     case 0:
-      ImGui::TextUnformatted("accel NIS (log10, 1e-4..1e3), chi2(2) 95% band, dof");
+      ImGui::TextWrapped("%s", "accel NIS (log10, 1e-4..1e3), chi2(2) 95% band, dof");
       nisPlot("##accel_nis", view.diagnostics, false, 2);
-      ImGui::TextUnformatted("mag NIS (log10), chi2(1) 95% band, dof");
+      ImGui::TextWrapped("%s", "mag NIS (log10), chi2(1) 95% band, dof");
       nisPlot("##mag_nis", view.diagnostics, true, 1);
       break;
     case 1:
