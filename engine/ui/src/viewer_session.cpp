@@ -22,20 +22,6 @@ std::vector<std::string> portNames() {
   return names;
 }
 
-// The truth at source time t_s of a looping replay: the replay adds one recording length
-// (plus a period) per loop (ReplaySource), so t_s folds back onto the recording's clock.
-const io::ArmTruth* truthAt(const io::ArmRecording& recording, double t_s) {
-  if (recording.truth.empty() || recording.samples.size() < 2) return nullptr;
-  const double first = recording.samples.front().t_s, last = recording.samples.back().t_s;
-  const double period = (last - first) / static_cast<double>(recording.samples.size() - 1);
-  const double loop = last - first + period;
-  const double local = first + std::fmod(std::max(0.0, t_s - first), loop);
-  const auto it = std::lower_bound(recording.samples.begin(), recording.samples.end(), local,
-                                   [](const ImuSample& s, double t) { return s.t_s < t; });
-  if (it == recording.samples.end()) return nullptr;
-  return &recording.truth[static_cast<std::size_t>(it - recording.samples.begin())];
-}
-
 }  // namespace
 
 ViewerSession::ViewerSession(pipeline::PipelineParams params, pipeline::SimulatorSourceParams simulator, RecorderHooks recorder)
@@ -69,7 +55,7 @@ void ViewerSession::disconnect() {
 pipeline::SourceFactory ViewerSession::factoryFor(const SourceRequest& request) {
   switch (request.kind) {
     case SourceKind::kSimulator:
-      return [sim = simulator_] { return std::make_unique<pipeline::SimulatorSource>(sim); };
+      return [sim = simulator_, person = person_control_] { return std::make_unique<pipeline::SimulatorSource>(sim, person); };
     case SourceKind::kSerial: {
       pipeline::DeviceSourceParams device = request.device;
       device.path = request.path;
@@ -152,6 +138,9 @@ const PanelViews& ViewerSession::views() {
   diagnostics_.clear();
   if (pipeline_) pipeline_->diagnostics(diagnostics_, kPlotSamples);
   feedWizard();
+  // The simulator's person does what the wizard's instruction says (sim/person.hpp); other
+  // sources have a real person, who reads the panel.
+  person_control_->setCue(sim::cueForWizard(wizard_));
   if (auto_tune_.valid() && auto_tune_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
     try {
       const tuning::AutoTuneResult r = auto_tune_.get();
@@ -194,14 +183,16 @@ const PanelViews& ViewerSession::views() {
   for (const auto& d : diagnostics_) {
     accel.push_back(d.accel_nis);
     mag.push_back(d.mag_nis);
-    if (recording_) {
-      if (const io::ArmTruth* truth = truthAt(*recording_, d.t_s)) {
-        const auto& q = d.q_G_from_upperarm_wxyz;
-        const Eigen::Quaterniond estimate(q[0], q[1], q[2], q[3]);
-        f.orientation_error_deg.push_back(static_cast<float>(so3::angleBetween(estimate, truth->q_G_from_upperarm) * kDegPerRad));
-        const Eigen::Vector3d wrist(d.wrist_G_m[0], d.wrist_G_m[1], d.wrist_G_m[2]);
-        f.wrist_error_cm.push_back(static_cast<float>((wrist - truth->wrist_G_m).norm() * 100.0));
-      }
+    // The source's truth (the simulator's, a replayed recording's) is in the T-pose frame G,
+    // as the estimate is, so the two compare directly (as `armtracker evaluate` does).
+    if (d.has_truth) {
+      const auto& q = d.q_G_from_upperarm_wxyz;
+      const auto& t = d.truth_q_G_from_upperarm_wxyz;
+      const Eigen::Quaterniond estimate(q[0], q[1], q[2], q[3]), truth(t[0], t[1], t[2], t[3]);
+      f.orientation_error_deg.push_back(static_cast<float>(so3::angleBetween(estimate, truth) * kDegPerRad));
+      const Eigen::Vector3d wrist(d.wrist_G_m[0], d.wrist_G_m[1], d.wrist_G_m[2]);
+      const Eigen::Vector3d truth_wrist(d.truth_wrist_G_m[0], d.truth_wrist_G_m[1], d.truth_wrist_G_m[2]);
+      f.wrist_error_cm.push_back(static_cast<float>((wrist - truth_wrist).norm() * 100.0));
     }
   }
   f.accel_nis = tuning::nisWindowStats(accel, 2);

@@ -119,7 +119,9 @@ void CalibrationWizard::enter(WizardStep step) {
   switch (step) {
     case WizardStep::kArm: message_ = "Which arm carries the IMU?"; break;
     case WizardStep::kSegments: message_ = "Enter the measured segment lengths, or your height to estimate them."; break;
-    case WizardStep::kPotentiometer: message_ = "Straighten the elbow fully, hold it, then press Begin."; break;
+    case WizardStep::kPotentiometer:
+      message_ = withNumber("Straighten the elbow fully, press Begin and hold it for %.1f s.", params_.pot_window_s);
+      break;
     case WizardStep::kGyroBias:
       message_ = withNumber("Rest the arm (or the sensor) completely still, press Begin and hold for %.1f s.",
                             params_.gyro_window_s);
@@ -228,7 +230,12 @@ void CalibrationWizard::begin() {
   enter(step_);
   pot_extended_counts_ = extended;
   phase_ = StepPhase::kCollecting;
-  message_ = step_ == WizardStep::kMagnetometer ? "Turn the arm through every direction..." : "Hold still...";
+  const double window_s = step_ == WizardStep::kPotentiometer ? params_.pot_window_s
+                          : step_ == WizardStep::kGyroBias    ? params_.gyro_window_s
+                                                              : params_.tpose_window_s;
+  message_ = step_ == WizardStep::kMagnetometer
+                 ? withNumber("Turn the arm through every direction (at most %.0f s)...", params_.mag_max_s)
+                 : withNumber("Hold still for %.1f s...", window_s);
 }
 
 void CalibrationWizard::next() {
@@ -278,9 +285,9 @@ void CalibrationWizard::feedPotentiometer(const ImuSample& sample, std::optional
     pot_extended_counts_ = mean;
     phase_ = StepPhase::kWaiting;
     progress_ = 0.0;
-    char text[128];
-    std::snprintf(text, sizeof text, "Extended: %.0f counts. Now flex the elbow to %.0f deg, hold it, press Begin.", mean,
-                  params_.potentiometer.flexed_angle_deg);
+    char text[160];
+    std::snprintf(text, sizeof text, "Extended: %.0f counts. Now flex the elbow to %.0f deg, press Begin and hold it for %.1f s.",
+                  mean, params_.potentiometer.flexed_angle_deg, params_.pot_window_s);
     message_ = text;
     return;
   }

@@ -66,39 +66,86 @@ void SimulatorSourceParams::validate() const {
   }
 }
 
-SimulatorSource::SimulatorSource(SimulatorSourceParams params) : params_(std::move(params)), pacer_(params_.speed) {
-  params_.validate();
-  simulateLoop();
+SimulatorSource::SimulatorSource(SimulatorSourceParams params, std::shared_ptr<SimulatedPersonControl> person)
+    : params_((params.validate(), std::move(params))),
+      person_(std::move(person)),
+      sensors_(params_.sensors, params_.geometry, params_.motion.seed),
+      trajectory_(params_.motion),
+      pacer_(params_.speed) {
+  if (params_.seconds > 0.0) {
+    end_k_ = static_cast<std::uint64_t>(std::floor(params_.seconds * params_.sensors.rate_hz + 1e-9)) + 1;
+  }
+  startLoop(0, {});
   stats_.connected = true;
 }
 
-void SimulatorSource::simulateLoop() {
+void SimulatorSource::startLoop(std::uint64_t k_start, std::vector<sim::ViaPose> lead_in) {
   sim::MotionSpec spec = params_.motion;
   spec.seed = params_.motion.seed + loop_;
   if (params_.seconds > 0.0) spec.duration_s = params_.seconds;
-  samples_ = sim::simulate(sim::ArmTrajectory(spec), params_.sensors, params_.geometry, spec.duration_s, spec.seed);
-  position_ = 0;
+  const double t0_s = timeOf(k_start);
+  std::vector<sim::ViaPose> via = std::move(lead_in);
+  const sim::ArmTrajectory motion(spec);
+  for (sim::ViaPose pose : motion.viaPoses()) {
+    pose.t_s += t0_s;
+    via.push_back(pose);
+  }
+  trajectory_ = sim::ArmTrajectory(std::move(via));
+  loop_first_k_ = k_start;
+  loop_samples_ = static_cast<std::uint64_t>(std::floor(spec.duration_s * params_.sensors.rate_hz + 1e-9)) + 1;
+}
+
+void SimulatorSource::followCue(double t_s) {
+  const sim::PersonCue cue = person_->cue();
+  if (cue != wanted_) {
+    wanted_ = cue;
+    act_from_s_ = t_s + params_.person.reaction_s;
+  }
+  // The person finishes the move under way (every via-pose is reached at rest), so the new
+  // trajectory starts from a pose at rest and the truth keeps its pose, rate and acceleration.
+  if (wanted_ != following_ && t_s >= act_from_s_ && trajectory_.nextRestTime_s(t_s) == t_s) {
+    std::vector<sim::ViaPose> via = sim::cueViaPoses(wanted_, trajectory_.poseAt(t_s), t_s, params_.person);
+    following_ = wanted_;
+    if (following_ == sim::PersonCue::kFreeMotion) {
+      // The lead-in ends in the T-pose; the loop (and its T-pose window) starts at the first
+      // sample from then on.
+      const double rate_hz = params_.sensors.rate_hz;
+      auto k_start = static_cast<std::uint64_t>(std::ceil(via.back().t_s * rate_hz));
+      if (timeOf(k_start) < via.back().t_s) ++k_start;
+      ++loop_;
+      startLoop(k_start, std::move(via));
+    } else {
+      trajectory_ = sim::ArmTrajectory(std::move(via));
+    }
+  }
+  person_->following_.store(following_);
+  person_->settled_.store(following_ != sim::PersonCue::kFreeMotion && wanted_ == following_ &&
+                          t_s >= trajectory_.endTime_s());
 }
 
 SourceResult SimulatorSource::next(RawSample& out, std::chrono::milliseconds timeout) {
-  if (position_ == samples_.size()) {
-    if (params_.seconds > 0.0 || samples_.empty()) return SourceResult::kEnd;
-    // The next loop starts one sample period after this one's last sample.
-    loop_offset_s_ += samples_.back().t_s + 1.0 / params_.sensors.rate_hz;
-    ++loop_;
-    simulateLoop();
-  }
-  const sim::SimSample& s = samples_[position_];
-  const double t_s = loop_offset_s_ + s.t_s;
+  if (end_k_ > 0 && k_ >= end_k_) return SourceResult::kEnd;
+  const double t_s = timeOf(k_);
   if (!pacer_.waitUntil(t_s, timeout)) return SourceResult::kIdle;
+  if (person_) followCue(t_s);
+  const bool free = following_ == sim::PersonCue::kFreeMotion;
+  if (free && end_k_ == 0 && k_ >= loop_first_k_ + loop_samples_) {
+    // The next loop starts at once in its T-pose, a jump: a fresh run, so the gyro has no
+    // interval behind it and the tracking restarts.
+    ++loop_;
+    startLoop(k_, {});
+    first_ = true;
+  }
+  const sim::SimSample s = sensors_.sample(trajectory_, t_s, first_);
+  first_ = false;
   out = RawSample{};
-  out.index = index_++;
+  out.index = k_;
   out.imu = s.imu;
-  out.imu.t_s = t_s;
   out.pot_counts = static_cast<double>(s.pot_raw);
-  out.restart = position_ == 0;
+  out.restart = free && k_ == loop_first_k_;
+  out.truth = io::ArmTruth{s.truth.q_G_from_upperarm, s.truth.elbow_rad, s.truth.elbow_G_m, s.truth.wrist_G_m};
   out.arrival_time = Clock::now();
-  ++position_;
+  ++k_;
   ++stats_.frames_ok;
   return SourceResult::kSample;
 }
@@ -170,6 +217,7 @@ SourceResult ReplaySource::next(RawSample& out, std::chrono::milliseconds timeou
   out.imu.t_s = t_s;
   if (!recording_.elbow_rad.empty()) out.elbow_rad = recording_.elbow_rad[position_];
   if (!recording_.pot_raw.empty()) out.pot_counts = static_cast<double>(recording_.pot_raw[position_]);
+  if (!recording_.truth.empty()) out.truth = recording_.truth[position_];
   out.restart = restart_next_;
   restart_next_ = false;
   out.arrival_time = Clock::now();

@@ -37,6 +37,12 @@ void TuningChannel::publish(const LiveArmTracker& tracker, const ArmState& state
   const Eigen::Quaterniond& q = state.q_G_from_upperarm;
   d.q_G_from_upperarm_wxyz = {q.w(), q.x(), q.y(), q.z()};
   d.wrist_G_m = {state.wrist_G_m.x(), state.wrist_G_m.y(), state.wrist_G_m.z()};
+  if (sample.truth) {
+    const Eigen::Quaterniond& t = sample.truth->q_G_from_upperarm;
+    d.has_truth = true;
+    d.truth_q_G_from_upperarm_wxyz = {t.w(), t.x(), t.y(), t.z()};
+    d.truth_wrist_G_m = {sample.truth->wrist_G_m.x(), sample.truth->wrist_G_m.y(), sample.truth->wrist_G_m.z()};
+  }
   d.config_version = config_version;
   ring_.push(d);
 }

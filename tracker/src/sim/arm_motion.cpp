@@ -1,6 +1,7 @@
 #include "armtracker/sim/arm_motion.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <charconv>
 #include <cmath>
 #include <random>
@@ -240,6 +241,31 @@ ArmTrajectory::ArmTrajectory(const MotionSpec& spec) {
     }
   }
 
+  setCoordsFromPoses();
+}
+
+ArmTrajectory::ArmTrajectory(std::vector<ViaPose> via_poses) : via_poses_(std::move(via_poses)) {
+  if (via_poses_.empty()) throw std::invalid_argument("ArmTrajectory: no via-poses, expected at least one");
+  for (std::size_t i = 0; i < via_poses_.size(); ++i) {
+    const ViaPose& via = via_poses_[i];
+    const std::string name = "via_poses[" + std::to_string(i) + "]";
+    const auto check = [&name](const char* field, double value, double lo, double hi) {
+      if (std::isfinite(value) && value >= lo && value <= hi) return;
+      throw std::invalid_argument("ArmTrajectory: " + name + "." + field + " = " + formatNumber(value) +
+                                  ", expected a finite value in [" + formatNumber(lo) + ", " + formatNumber(hi) + "]");
+    };
+    const double previous_t_s = i == 0 ? -1e9 : via_poses_[i - 1].t_s;
+    check("t_s", via.t_s, previous_t_s, 1e9);
+    check("pose.plane_rad", via.pose.plane_rad, -1e3, 1e3);
+    check("pose.elevation_rad", via.pose.elevation_rad, 0.0, kElevationMaxRad);
+    check("pose.axial_rad", via.pose.axial_rad, -kAxialMaxRad, kAxialMaxRad);
+    check("pose.elbow_rad", via.pose.elbow_rad, kElbowMinRad, kElbowMaxRad);
+  }
+  setCoordsFromPoses();
+}
+
+void ArmTrajectory::setCoordsFromPoses() {
+  via_coords_.clear();
   via_coords_.reserve(via_poses_.size());
   for (const ViaPose& via : via_poses_) {
     const JointPose& pose = via.pose;
@@ -270,6 +296,30 @@ ArmTrajectory::Coords ArmTrajectory::coordsAt(double t_s) const {
   const Coords& b = via_coords_[i];
   return {a.swing_x_rad + (b.swing_x_rad - a.swing_x_rad) * m, a.swing_y_rad + (b.swing_y_rad - a.swing_y_rad) * m,
           a.axial_rad + (b.axial_rad - a.axial_rad) * m, a.elbow_rad + (b.elbow_rad - a.elbow_rad) * m};
+}
+
+JointPose ArmTrajectory::poseAt(double t_s) const {
+  assert(!uniform_);
+  const Coords coords = coordsAt(t_s);
+  JointPose pose;
+  pose.elevation_rad = std::clamp(std::hypot(coords.swing_x_rad, coords.swing_y_rad), 0.0, kElevationMaxRad);
+  pose.plane_rad = pose.elevation_rad > 0.0 ? std::atan2(coords.swing_y_rad, coords.swing_x_rad) : 0.0;
+  pose.axial_rad = std::clamp(coords.axial_rad, -kAxialMaxRad, kAxialMaxRad);
+  pose.elbow_rad = std::clamp(coords.elbow_rad, kElbowMinRad, kElbowMaxRad);
+  return pose;
+}
+
+double ArmTrajectory::nextRestTime_s(double t_s) const {
+  assert(!uniform_);
+  if (!(t_s > via_poses_.front().t_s) || t_s >= via_poses_.back().t_s) return t_s;
+  const auto next = std::upper_bound(via_poses_.begin(), via_poses_.end(), t_s,
+                                     [](double t, const ViaPose& via) { return t < via.t_s; });
+  const std::size_t i = static_cast<std::size_t>(next - via_poses_.begin());
+  const Coords& a = via_coords_[i - 1];
+  const Coords& b = via_coords_[i];
+  const bool hold = a.swing_x_rad == b.swing_x_rad && a.swing_y_rad == b.swing_y_rad && a.axial_rad == b.axial_rad &&
+                    a.elbow_rad == b.elbow_rad;
+  return hold ? t_s : via_poses_[i].t_s;
 }
 
 Eigen::Quaterniond ArmTrajectory::q_G_from_upperarm(double t_s) const {

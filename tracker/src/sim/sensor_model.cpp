@@ -201,48 +201,55 @@ double potentiometerCountsNoiseFree(const SensorModelParams& params, double elbo
          params.pot_nonlinearity_counts * bow;
 }
 
-std::vector<SimSample> simulate(const ArmTrajectory& trajectory, const SensorModelParams& params,
-                                const ArmGeometry& geometry, double duration_s, unsigned seed) {
-  params.validate();
-  geometry.validate();
-  if (!std::isfinite(duration_s) || duration_s < 0.0) {
-    throw std::invalid_argument("simulate: duration_s = " + formatNumber(duration_s) +
-                                " s, expected a finite value ≥ 0 s");
-  }
+struct SensorSimulator::Instance {
+  explicit Instance(unsigned seed) : draws(seed) {}
+  Draws draws;
+  Eigen::Quaterniond q_upperarm_from_imu = Eigen::Quaterniond::Identity();
+  AxisErrors gyro, accel;
+  Eigen::Vector3d hard_iron_ut = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d soft_iron = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d lever_upperarm_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d field_G_ut = Eigen::Vector3d::Zero();
+  // Coefficients: discrete white-noise std = density·√rate; random-walk step std = rw·√dt.
+  double dt_s = 0.0, gyro_noise_rad_s = 0.0, gyro_walk_rad_s = 0.0, accel_noise_mps2 = 0.0, accel_walk_mps2 = 0.0;
+  Eigen::Vector3d gyro_bias_rad_s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_bias_mps2 = Eigen::Vector3d::Zero();
+};
+
+SensorSimulator::SensorSimulator(const SensorModelParams& params, const ArmGeometry& geometry, unsigned seed)
+    : params_(params), geometry_(geometry) {
+  params_.validate();
+  geometry_.validate();
+  instance_ = std::make_unique<Instance>(seed);
+  Instance& in = *instance_;
 
   // The sensor instance, drawn in a fixed order so that one seed gives one instance.
-  Draws draws(seed);
+  Draws& draws = in.draws;
   const Eigen::Vector3d mounting_axis = randomUnit(draws);
-  const Eigen::Quaterniond q_upperarm_from_imu =
-      so3::exp(params.mounting_error_deg * kRadPerDeg * mounting_axis);
-  const AxisErrors gyro = drawAxisErrors(draws, params.gyro_turn_on_bias_deg_s * kRadPerDeg, params.gyro_scale_error,
-                                         params.gyro_misalignment_deg * kRadPerDeg);
-  const AxisErrors accel = drawAxisErrors(draws, params.accel_turn_on_bias_mps2, params.accel_scale_error,
-                                          params.accel_misalignment_deg * kRadPerDeg);
-  const Eigen::Vector3d hard_iron_ut = params.mag_hard_iron_ut * randomUnit(draws);
-  Eigen::Matrix3d soft_iron = Eigen::Matrix3d::Identity();
+  in.q_upperarm_from_imu = so3::exp(params.mounting_error_deg * kRadPerDeg * mounting_axis);
+  in.gyro = drawAxisErrors(draws, params.gyro_turn_on_bias_deg_s * kRadPerDeg, params.gyro_scale_error,
+                           params.gyro_misalignment_deg * kRadPerDeg);
+  in.accel = drawAxisErrors(draws, params.accel_turn_on_bias_mps2, params.accel_scale_error,
+                            params.accel_misalignment_deg * kRadPerDeg);
+  in.hard_iron_ut = params.mag_hard_iron_ut * randomUnit(draws);
   for (int i = 0; i < 3; ++i) {
     for (int j = i; j < 3; ++j) {
       const double e = params.mag_soft_iron * draws.uniform();
-      soft_iron(i, j) += e;
-      if (i != j) soft_iron(j, i) += e;
+      in.soft_iron(i, j) += e;
+      if (i != j) in.soft_iron(j, i) += e;
     }
   }
 
-  // Coefficients: discrete white-noise std = density·√rate; random-walk step std = rw·√dt.
-  const double dt_s = 1.0 / params.rate_hz;
-  const double gyro_noise_rad_s = params.gyro_noise_density_deg_s_rthz * kRadPerDeg * std::sqrt(params.rate_hz);
-  const double gyro_walk_rad_s = params.gyro_bias_random_walk_deg_s_rts * kRadPerDeg * std::sqrt(dt_s);
-  const double accel_noise_mps2 = params.accel_noise_density_mps2_rthz * std::sqrt(params.rate_hz);
-  const double accel_walk_mps2 = params.accel_bias_random_walk_mps2_rts * std::sqrt(dt_s);
-  const double gyro_lsb_rad_s = params.gyro_lsb_deg_s * kRadPerDeg;
-  const double gyro_range_rad_s = params.gyro_range_deg_s * kRadPerDeg;
+  in.dt_s = 1.0 / params.rate_hz;
+  in.gyro_noise_rad_s = params.gyro_noise_density_deg_s_rthz * kRadPerDeg * std::sqrt(params.rate_hz);
+  in.gyro_walk_rad_s = params.gyro_bias_random_walk_deg_s_rts * kRadPerDeg * std::sqrt(in.dt_s);
+  in.accel_noise_mps2 = params.accel_noise_density_mps2_rthz * std::sqrt(params.rate_hz);
+  in.accel_walk_mps2 = params.accel_bias_random_walk_mps2_rts * std::sqrt(in.dt_s);
 
   const double dip_rad = params.mag_dip_deg * kRadPerDeg;
   const double heading_rad = params.mag_north_heading_deg * kRadPerDeg;
-  const Eigen::Vector3d field_G_ut =
-      params.mag_field_ut * Eigen::Vector3d(-std::sin(heading_rad) * std::cos(dip_rad),
-                                            std::cos(heading_rad) * std::cos(dip_rad), -std::sin(dip_rad));
+  in.field_G_ut = params.mag_field_ut * Eigen::Vector3d(-std::sin(heading_rad) * std::cos(dip_rad),
+                                                        std::cos(heading_rad) * std::cos(dip_rad), -std::sin(dip_rad));
 
   // The case's position: along the bone, then out from it where its normal z_IMU points
   // (that normal's part across the bone), rocked about the bone by the contact angle. The
@@ -250,80 +257,98 @@ std::vector<SimSample> simulate(const ArmTrajectory& trajectory, const SensorMod
   const double axis_sign = geometry.side == ArmSide::kRight ? 1.0 : -1.0;
   Draws contact_draws(seed ^ 0x5bd1e995u);
   const double contact_rad = params.imu_contact_angle_deg * kRadPerDeg * contact_draws.uniform();
-  const Eigen::Vector3d normal_upperarm = q_upperarm_from_imu * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d normal_upperarm = in.q_upperarm_from_imu * Eigen::Vector3d::UnitZ();
   Eigen::Vector3d radial_upperarm(0.0, normal_upperarm.y(), normal_upperarm.z());
   radial_upperarm = radial_upperarm.norm() > 0.0 ? Eigen::Vector3d(radial_upperarm.normalized()) : Eigen::Vector3d::UnitZ();
   radial_upperarm = Eigen::AngleAxisd(contact_rad, Eigen::Vector3d::UnitX()) * radial_upperarm;
-  const Eigen::Vector3d lever_upperarm_m =
-      Eigen::Vector3d(axis_sign * params.imu_lever_fraction * geometry.upper_arm_length_m, 0.0, 0.0) +
-      params.imu_radial_offset_m * radial_upperarm;
+  in.lever_upperarm_m = Eigen::Vector3d(axis_sign * params.imu_lever_fraction * geometry.upper_arm_length_m, 0.0, 0.0) +
+                        params.imu_radial_offset_m * radial_upperarm;
 
+  in.gyro_bias_rad_s = in.gyro.bias;
+  in.accel_bias_mps2 = in.accel.bias;
+}
+
+SensorSimulator::~SensorSimulator() = default;
+SensorSimulator::SensorSimulator(SensorSimulator&&) noexcept = default;
+SensorSimulator& SensorSimulator::operator=(SensorSimulator&&) noexcept = default;
+
+SimSample SensorSimulator::sample(const ArmTrajectory& trajectory, double t_s, bool first) {
+  Instance& in = *instance_;
+  const SensorModelParams& params = params_;
+  SimSample sample;
+  sample.t_s = t_s;
+  sample.imu.t_s = t_s;
+
+  const Eigen::Quaterniond q_G_from_upperarm = trajectory.q_G_from_upperarm(t_s).normalized();
+  const Eigen::Quaterniond q_G_from_imu = (q_G_from_upperarm * in.q_upperarm_from_imu).normalized();
+  const Eigen::Quaterniond q_imu_from_G = q_G_from_imu.conjugate();
+  const double elbow_rad = trajectory.elbow_rad(t_s);
+
+  // Noise draws in a fixed order, whether or not their std is 0.
+  const Eigen::Vector3d gyro_white = in.draws.normal3();
+  const Eigen::Vector3d gyro_step = in.draws.normal3();
+  const Eigen::Vector3d accel_white = in.draws.normal3();
+  const Eigen::Vector3d accel_step = in.draws.normal3();
+  const Eigen::Vector3d mag_white = in.draws.normal3();
+  const double pot_white = in.draws.normal();
+
+  // A MEMS gyro's internal low-pass and decimation report, in effect, the mean rate over the
+  // sample interval that ends now — its delta angle over dt — not a point sample of a rate
+  // that keeps changing; a strapdown step over that interval then integrates it exactly.
+  // The very first sample has no interval behind it: the instantaneous rate.
+  const Eigen::Vector3d rate_upperarm_rad_s =
+      first ? trajectory.angularVelocity_upperarm_rad_s(t_s)
+            : so3::log(trajectory.q_G_from_upperarm(t_s - in.dt_s).normalized().conjugate() * q_G_from_upperarm) / in.dt_s;
+  const Eigen::Vector3d rate_imu_rad_s = in.q_upperarm_from_imu.conjugate() * rate_upperarm_rad_s;
+  const Eigen::Vector3d gyro_reading =
+      in.gyro.matrix * rate_imu_rad_s + in.gyro_bias_rad_s + in.gyro_noise_rad_s * gyro_white;
+  sample.imu.gyro_sensor_rad_s = finishReading(gyro_reading, params.gyro_lsb_deg_s * kRadPerDeg, params.gyro_quantise,
+                                               params.gyro_range_deg_s * kRadPerDeg);
+
+  const Eigen::Vector3d force_imu_mps2 = q_imu_from_G * specificForce_G_mps2(trajectory, in.lever_upperarm_m, t_s);
+  const Eigen::Vector3d accel_reading =
+      in.accel.matrix * force_imu_mps2 + in.accel_bias_mps2 + in.accel_noise_mps2 * accel_white;
+  sample.imu.accel_sensor_mps2 =
+      finishReading(accel_reading, params.accel_lsb_mps2, params.accel_quantise, params.accel_range_mps2);
+
+  Eigen::Vector3d total_field_G_ut = in.field_G_ut;
+  for (const MagDisturbance& disturbance : params.mag_disturbances) {
+    if (t_s >= disturbance.start_s && t_s < disturbance.start_s + disturbance.duration_s) {
+      total_field_G_ut += disturbance.field_G_ut;
+    }
+  }
+  const Eigen::Vector3d mag_reading =
+      in.soft_iron * (q_imu_from_G * total_field_G_ut) + in.hard_iron_ut + params.mag_noise_ut * mag_white;
+  sample.imu.mag_sensor_ut = finishReading(mag_reading, params.mag_lsb_ut, params.mag_quantise, params.mag_range_ut);
+
+  const double pot_counts = potentiometerCountsNoiseFree(params, elbow_rad) + params.pot_noise_counts * pot_white;
+  sample.pot_raw = static_cast<int>(std::clamp(std::round(pot_counts), 0.0, std::floor(params.pot_max_counts)));
+
+  const ArmPose pose = armPose(q_G_from_upperarm, elbow_rad, geometry_);
+  sample.truth.q_G_from_upperarm = q_G_from_upperarm;
+  sample.truth.q_G_from_imu = q_G_from_imu;
+  sample.truth.elbow_rad = elbow_rad;
+  sample.truth.elbow_G_m = pose.elbow_world_m;
+  sample.truth.wrist_G_m = pose.wrist_world_m;
+  sample.truth.gyro_bias_sensor_rad_s = in.gyro_bias_rad_s;
+
+  in.gyro_bias_rad_s += in.gyro_walk_rad_s * gyro_step;
+  in.accel_bias_mps2 += in.accel_walk_mps2 * accel_step;
+  return sample;
+}
+
+std::vector<SimSample> simulate(const ArmTrajectory& trajectory, const SensorModelParams& params,
+                                const ArmGeometry& geometry, double duration_s, unsigned seed) {
+  SensorSimulator sensors(params, geometry, seed);
+  if (!std::isfinite(duration_s) || duration_s < 0.0) {
+    throw std::invalid_argument("simulate: duration_s = " + formatNumber(duration_s) +
+                                " s, expected a finite value ≥ 0 s");
+  }
+  const double dt_s = 1.0 / params.rate_hz;
   const auto count = static_cast<std::size_t>(std::floor(duration_s * params.rate_hz + 1e-9)) + 1;
   std::vector<SimSample> samples;
   samples.reserve(count);
-  Eigen::Vector3d gyro_bias_rad_s = gyro.bias;
-  Eigen::Vector3d accel_bias_mps2 = accel.bias;
-  for (std::size_t k = 0; k < count; ++k) {
-    const double t_s = static_cast<double>(k) * dt_s;
-    SimSample sample;
-    sample.t_s = t_s;
-    sample.imu.t_s = t_s;
-
-    const Eigen::Quaterniond q_G_from_upperarm = trajectory.q_G_from_upperarm(t_s).normalized();
-    const Eigen::Quaterniond q_G_from_imu = (q_G_from_upperarm * q_upperarm_from_imu).normalized();
-    const Eigen::Quaterniond q_imu_from_G = q_G_from_imu.conjugate();
-    const double elbow_rad = trajectory.elbow_rad(t_s);
-
-    // Noise draws in a fixed order, whether or not their std is 0.
-    const Eigen::Vector3d gyro_white = draws.normal3();
-    const Eigen::Vector3d gyro_step = draws.normal3();
-    const Eigen::Vector3d accel_white = draws.normal3();
-    const Eigen::Vector3d accel_step = draws.normal3();
-    const Eigen::Vector3d mag_white = draws.normal3();
-    const double pot_white = draws.normal();
-
-    // A MEMS gyro's internal low-pass and decimation report, in effect, the mean rate over the
-    // sample interval that ends now — its delta angle over dt — not a point sample of a rate
-    // that keeps changing; a strapdown step over that interval then integrates it exactly.
-    // The very first sample has no interval behind it: the instantaneous rate.
-    const Eigen::Vector3d rate_upperarm_rad_s =
-        k == 0 ? trajectory.angularVelocity_upperarm_rad_s(t_s)
-               : so3::log(trajectory.q_G_from_upperarm(t_s - dt_s).normalized().conjugate() * q_G_from_upperarm) / dt_s;
-    const Eigen::Vector3d rate_imu_rad_s = q_upperarm_from_imu.conjugate() * rate_upperarm_rad_s;
-    const Eigen::Vector3d gyro_reading = gyro.matrix * rate_imu_rad_s + gyro_bias_rad_s + gyro_noise_rad_s * gyro_white;
-    sample.imu.gyro_sensor_rad_s = finishReading(gyro_reading, gyro_lsb_rad_s, params.gyro_quantise, gyro_range_rad_s);
-
-    const Eigen::Vector3d force_imu_mps2 = q_imu_from_G * specificForce_G_mps2(trajectory, lever_upperarm_m, t_s);
-    const Eigen::Vector3d accel_reading =
-        accel.matrix * force_imu_mps2 + accel_bias_mps2 + accel_noise_mps2 * accel_white;
-    sample.imu.accel_sensor_mps2 =
-        finishReading(accel_reading, params.accel_lsb_mps2, params.accel_quantise, params.accel_range_mps2);
-
-    Eigen::Vector3d total_field_G_ut = field_G_ut;
-    for (const MagDisturbance& disturbance : params.mag_disturbances) {
-      if (t_s >= disturbance.start_s && t_s < disturbance.start_s + disturbance.duration_s) {
-        total_field_G_ut += disturbance.field_G_ut;
-      }
-    }
-    const Eigen::Vector3d mag_reading =
-        soft_iron * (q_imu_from_G * total_field_G_ut) + hard_iron_ut + params.mag_noise_ut * mag_white;
-    sample.imu.mag_sensor_ut = finishReading(mag_reading, params.mag_lsb_ut, params.mag_quantise, params.mag_range_ut);
-
-    const double pot_counts = potentiometerCountsNoiseFree(params, elbow_rad) + params.pot_noise_counts * pot_white;
-    sample.pot_raw = static_cast<int>(std::clamp(std::round(pot_counts), 0.0, std::floor(params.pot_max_counts)));
-
-    const ArmPose pose = armPose(q_G_from_upperarm, elbow_rad, geometry);
-    sample.truth.q_G_from_upperarm = q_G_from_upperarm;
-    sample.truth.q_G_from_imu = q_G_from_imu;
-    sample.truth.elbow_rad = elbow_rad;
-    sample.truth.elbow_G_m = pose.elbow_world_m;
-    sample.truth.wrist_G_m = pose.wrist_world_m;
-    sample.truth.gyro_bias_sensor_rad_s = gyro_bias_rad_s;
-    samples.push_back(sample);
-
-    gyro_bias_rad_s += gyro_walk_rad_s * gyro_step;
-    accel_bias_mps2 += accel_walk_mps2 * accel_step;
-  }
+  for (std::size_t k = 0; k < count; ++k) samples.push_back(sensors.sample(trajectory, static_cast<double>(k) * dt_s, k == 0));
   return samples;
 }
 

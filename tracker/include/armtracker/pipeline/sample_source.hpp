@@ -2,12 +2,13 @@
 // Where the pipeline's samples come from. Three sources share one interface, so the same
 // acquisition + estimation worker (calibrate → filter → kinematics) runs for all of them:
 //   - SimulatorSource: the built-in simulator (sim/arm_motion.hpp, sim/sensor_model.hpp),
-//     paced in real time;
+//     paced in real time, with a simulated person who follows cues (sim/person.hpp: the
+//     calibration wizard's instructions) through SimulatedPersonControl, shared with the UI;
 //   - ReplaySource: a recording file (io/arm_recording.hpp), paced in real time, with a speed
 //     factor, pause and seek (ReplayControl, shared with the UI thread);
 //   - DeviceSource (device_source.hpp): a serial port carrying the tracker link.
-// A source is used by one thread only (the worker); ReplayControl is the one part that other
-// threads touch, through atomics.
+// A source is used by one thread only (the worker); ReplayControl and SimulatedPersonControl
+// are the parts that other threads touch, through atomics.
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -24,6 +25,7 @@
 #include "armtracker/pipeline/arm_state.hpp"
 #include "armtracker/sensors/imu_sample.hpp"
 #include "armtracker/sim/arm_motion.hpp"
+#include "armtracker/sim/person.hpp"
 #include "armtracker/sim/sensor_model.hpp"
 
 namespace armtracker::pipeline {
@@ -40,6 +42,9 @@ struct RawSample {
   // clock): the worker starts tracking afresh, with a new T-pose window.
   bool restart = false;
   Clock::time_point arrival_time{};     // when the sample (its last byte) reached this process
+  // What the arm really did, where the source knows it (the simulator; a replayed recording
+  // with truth columns), in the T-pose frame G: for the error plots against the estimate.
+  std::optional<io::ArmTruth> truth;
 };
 
 // Counters a source keeps about its input (device/link_stats.hpp).
@@ -83,31 +88,77 @@ class Pacer {
 };
 
 struct SimulatorSourceParams {
-  sim::MotionSpec motion{};                 // motion, speed, seed, T-pose
+  // Motion, speed, seed (of the motion's first loop and of the sensor instance), T-pose. The
+  // live T-pose is 5 s, not MotionSpec's 3 s: comfortably longer than the calibration
+  // wizard's 3 s still window (WizardParams::tpose_window_s), so the simulator's own T-pose
+  // can pass that step. Range: MotionSpec::validate.
+  sim::MotionSpec motion{.tpose_s = 5.0};
   sim::SensorModelParams sensors{};
   ArmGeometry geometry{};
-  // Stop after this many seconds of source time; 0 = loop forever (each loop is a fresh
-  // simulation with the next seed, starting with its T-pose, and restarts the tracking).
+  sim::PersonParams person{};               // how the simulated person follows cues
+  // Stop after this many seconds of source time; 0 = loop forever (each loop of the free
+  // motion plays it with the next seed, starting with its T-pose, and restarts the tracking;
+  // the person wears one sensor instance throughout).
   double seconds = 0.0;
   double speed = 1.0;                       // pace factor; (0, 100]
   void validate() const;
 };
 
+// What the simulated person is asked to do (sim/person.hpp), set from any thread (the UI,
+// from the calibration wizard's step every frame), read by the SimulatorSource's worker,
+// which reports back what the person is doing.
+class SimulatedPersonControl {
+ public:
+  void setCue(sim::PersonCue cue) { cue_.store(cue); }
+  sim::PersonCue cue() const { return cue_.load(); }
+  // The cue the person acts on now: a new cue takes over after the reaction time and the end
+  // of the move under way.
+  sim::PersonCue following() const { return following_.load(); }
+  // The person is at rest in the final pose of the cue it follows (never for kFreeMotion):
+  // what a person pressing Begin waits for.
+  bool settled() const { return settled_.load(); }
+
+ private:
+  friend class SimulatorSource;
+  std::atomic<sim::PersonCue> cue_{sim::PersonCue::kFreeMotion};
+  std::atomic<sim::PersonCue> following_{sim::PersonCue::kFreeMotion};
+  std::atomic<bool> settled_{false};
+};
+
+// Samples are made one at a time (sim::SensorSimulator) from the trajectory the person is on:
+// the free motion (MotionSpec, looping), or the via-poses of the cue being followed. A cue
+// change is taken up reaction_s later, once the arm is at rest (the end of its current move),
+// from that pose, so the truth pose stays continuous; while a cue is followed the free
+// motion's loops stop. Back to kFreeMotion, the person moves to the T-pose and a new loop
+// starts there (with a restart). Every sample carries the truth.
 class SimulatorSource final : public SampleSource {
  public:
-  explicit SimulatorSource(SimulatorSourceParams params);
+  // `person` = nullptr: nobody sets cues (the free motion only).
+  explicit SimulatorSource(SimulatorSourceParams params, std::shared_ptr<SimulatedPersonControl> person = nullptr);
   SourceResult next(RawSample& out, std::chrono::milliseconds timeout) override;
   LinkStats linkStats() const override { return stats_; }
   std::string describe() const override;
 
  private:
-  void simulateLoop();
+  // The free motion's loop `loop_` with its T-pose starting at sample k_start (source time
+  // k_start / rate), optionally preceded by `lead_in` (a move to that T-pose).
+  void startLoop(std::uint64_t k_start, std::vector<sim::ViaPose> lead_in);
+  void followCue(double t_s);
+  double timeOf(std::uint64_t k) const { return static_cast<double>(k) / params_.sensors.rate_hz; }
+
   SimulatorSourceParams params_;
-  std::vector<sim::SimSample> samples_;
-  std::size_t position_ = 0;
-  double loop_offset_s_ = 0.0;  // source time of the current loop's first sample
+  std::shared_ptr<SimulatedPersonControl> person_;
+  sim::SensorSimulator sensors_;
+  sim::ArmTrajectory trajectory_;
+  std::uint64_t k_ = 0;                // the next sample's number; its time is k_ / rate_hz
+  std::uint64_t loop_first_k_ = 0;     // the current loop's first sample (its T-pose starts)
+  std::uint64_t loop_samples_ = 0;     // samples per loop of the free motion
+  std::uint64_t end_k_ = 0;            // with seconds > 0: the sample count; else unused
   unsigned loop_ = 0;
-  std::uint64_t index_ = 0;
+  bool first_ = true;                  // the next sample has no gyro interval behind it
+  sim::PersonCue following_ = sim::PersonCue::kFreeMotion;
+  sim::PersonCue wanted_ = sim::PersonCue::kFreeMotion;  // the newest cue seen
+  double act_from_s_ = 0.0;            // the person acts on wanted_ from this time (reaction)
   Pacer pacer_;
   LinkStats stats_{};
 };

@@ -48,6 +48,11 @@ struct FilterDiagnosticsSample {
   // Upper-arm orientation published with this sample (ArmState::q_G_from_upperarm), w x y z.
   std::array<double, 4> q_G_from_upperarm_wxyz{1.0, 0.0, 0.0, 0.0};
   std::array<double, 3> wrist_G_m{};  // ArmState::wrist_G_m (eq. (6)), m
+  // The source's truth for this sample (RawSample::truth: the simulator, a recording with
+  // truth), in the same frame G as the estimate above; has_truth false = none.
+  bool has_truth = false;
+  std::array<double, 4> truth_q_G_from_upperarm_wxyz{1.0, 0.0, 0.0, 0.0};
+  std::array<double, 3> truth_wrist_G_m{};  // m
   // The filter config version in force for this sample (0 = the pipeline's own params).
   std::uint64_t config_version = 0;
 };

@@ -130,6 +130,10 @@ class ArmTrajectory {
  public:
   // Validates the spec (throws std::invalid_argument).
   explicit ArmTrajectory(const MotionSpec& spec);
+  // Through explicit via-poses (a simulated person's moves, sim/person.hpp), interpolated as
+  // above: at least one, times finite and non-decreasing, every pose within the joint limits;
+  // throws std::invalid_argument naming the via-pose's index, the field and its value.
+  explicit ArmTrajectory(std::vector<ViaPose> via_poses);
 
   // A rotation at a constant rate about a fixed axis of G, q(t) = exp(rate_G · t), with a
   // fixed elbow angle; no T-pose and no joint limits. For tests and calibration set-ups
@@ -143,6 +147,14 @@ class ArmTrajectory {
   // Angular velocity of the upper arm in its own frame, rad/s: the central difference
   // log(q(t−h)* ⊗ q(t+h)) / 2h with h = 1e-4 s (error O(h²) ≈ 1e-8 relative).
   Eigen::Vector3d angularVelocity_upperarm_rad_s(double t_s) const;
+
+  // The pose at t in joint coordinates (the plane of elevation is atan2 of the swing, 0 for the
+  // hanging arm). Not for uniformRotation (asserted).
+  JointPose poseAt(double t_s) const;
+  // The earliest time ≥ t_s at which the arm is at rest: t_s itself inside a hold (two equal
+  // via-poses) or outside the via-poses' span, else the end of the moving segment (every
+  // via-pose is reached at rest). Not for uniformRotation (asserted).
+  double nextRestTime_s(double t_s) const;
 
   // The via-poses in time order; the first two bracket the T-pose. Empty for uniformRotation.
   const std::vector<ViaPose>& viaPoses() const { return via_poses_; }
@@ -159,6 +171,7 @@ class ArmTrajectory {
     double elbow_rad = 0.0;
   };
   Coords coordsAt(double t_s) const;
+  void setCoordsFromPoses();
 
   std::vector<ViaPose> via_poses_;
   std::vector<Coords> via_coords_;

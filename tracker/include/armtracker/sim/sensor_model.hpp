@@ -22,6 +22,7 @@
 // kinematics assume), which a real accelerometer would also feel.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <memory>
 #include <vector>
 
 #include "armtracker/io/arm_recording.hpp"
@@ -173,6 +174,33 @@ struct SimSample {
   ImuSample imu;    // sensor frame: gyro rad/s, accel m/s², mag µT; imu.t_s = t_s
   int pot_raw = 0;  // ADC counts, [0, pot_max_counts]; the tracker must calibrate it
   SimTruth truth;
+};
+
+// One sensor instance worn through a run, sample by sample: what simulate() does in a loop,
+// for a source that decides the motion as it goes (a simulated person following cues,
+// pipeline/sample_source.hpp). The seed draws the instance (mounting, turn-on biases, scale,
+// misalignment, iron, the case's contact angle); then every sample() draws its noise and
+// steps the bias random walks, in a fixed order, so one seed and one sequence of calls give
+// identical readings. The constructor validates params and geometry (throws
+// std::invalid_argument).
+class SensorSimulator {
+ public:
+  SensorSimulator(const SensorModelParams& params, const ArmGeometry& geometry, unsigned seed);
+  ~SensorSimulator();
+  SensorSimulator(SensorSimulator&&) noexcept;
+  SensorSimulator& operator=(SensorSimulator&&) noexcept;
+  // The reading at t_s of `trajectory`. The gyro reports the mean rate over the interval
+  // [t_s − 1/rate_hz, t_s] of the same trajectory, so a trajectory that takes over from
+  // another one must agree with it there (start from its pose, at rest); `first` (the first
+  // sample of a run, no interval behind it) reports the instantaneous rate instead.
+  SimSample sample(const ArmTrajectory& trajectory, double t_s, bool first);
+  const SensorModelParams& params() const { return params_; }
+
+ private:
+  SensorModelParams params_;
+  ArmGeometry geometry_;
+  struct Instance;
+  std::unique_ptr<Instance> instance_;  // the drawn errors and the noise state (keeps <random> out of the header)
 };
 
 // Samples at t = k / rate_hz for k = 0, 1, … while t ≤ duration_s. The trajectory's elbow angle

@@ -48,7 +48,8 @@ struct FilterView {
   std::uint64_t submitted_version = 0, applied_version = 0;
   std::vector<pipeline::FilterDiagnosticsSample> diagnostics;  // oldest first
   tuning::NisWindowStats accel_nis{}, mag_nis{};               // over `diagnostics`
-  // Per diagnostics sample against the replayed recording's truth; empty without truth.
+  // Per diagnostics sample that carries the source's truth (the simulator, a replayed
+  // recording with truth columns); empty without truth.
   std::vector<float> orientation_error_deg;  // upper arm, geodesic angle
   std::vector<float> wrist_error_cm;         // wrist position (eq. (6)), shoulder at the origin
   std::vector<std::string> presets;

@@ -67,6 +67,8 @@ class ViewerSession {
   // The running pipeline; connected() must be true.
   pipeline::Pipeline& pipeline() { return *pipeline_; }
   void setReplaySpeed(double speed) { replay_control_->setSpeed(speed); }
+  // What the simulator's person is asked to do and does (set from the wizard in views()).
+  const pipeline::SimulatedPersonControl& simulatedPerson() const { return *person_control_; }
 
   // This frame's snapshot for the panels. Also feeds the wizard the samples that arrived
   // since the previous call.
@@ -92,7 +94,9 @@ class ViewerSession {
   SourceRequest source_{};
   std::uint64_t connects_ = 0;
   std::shared_ptr<pipeline::ReplayControl> replay_control_ = std::make_shared<pipeline::ReplayControl>();
-  std::optional<io::ArmRecording> recording_;  // the replayed file (truth, auto-tune)
+  // The simulator's person, cued from the wizard's step in views().
+  std::shared_ptr<pipeline::SimulatedPersonControl> person_control_ = std::make_shared<pipeline::SimulatedPersonControl>();
+  std::optional<io::ArmRecording> recording_;  // the replayed file (auto-tune)
   std::unique_ptr<device::VirtualDevice> virtual_device_;
   std::thread streamer_;
   std::atomic<bool> stop_streaming_{false};
