@@ -1,10 +1,14 @@
-// The paced sources: the simulator loops with a restart per loop, a replay follows speed,
+// The paced sources: the simulator loops with a restart per loop, its person follows the
+// calibration wizard's cues (continuously) until every step passes, a replay follows speed,
 // pause and seek (a seek replays from the start unpaced), and a replay through the pipeline
 // gives the batch tracker's states.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <thread>
 
+#include "armtracker/calibration/wizard.hpp"
+#include "armtracker/conventions.hpp"
 #include "armtracker/math/so3.hpp"
 #include "armtracker/pipeline/pipeline.hpp"
 #include "armtracker/pipeline/sample_source.hpp"
@@ -56,6 +60,111 @@ TEST_CASE("SimulatorSource with seconds = 0 loops: a restart per loop, time keep
   SimulatorSourceParams bad = params;
   bad.speed = 0.0;
   CHECK_THROWS_WITH_AS(SimulatorSource{bad}, doctest::Contains("speed"), std::invalid_argument);
+}
+
+TEST_CASE("SimulatorSource: the person follows the wizard's instructions until every sensor step passes (seeds 1-3)") {
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    CAPTURE(seed);
+    SimulatorSourceParams params;
+    params.motion.seed = seed;
+    params.speed = 100.0;
+    auto person = std::make_shared<SimulatedPersonControl>();
+    SimulatorSource source(params, person);
+    calibration::CalibrationWizard wizard;
+    // The user opens the wizard while the arm is in the free motion (after its T-pose, mid-move
+    // for these seeds' start times), picks the arm and the lengths, then on each sensor step
+    // presses Begin once the figure stands still in the asked pose, and Next once it passed.
+    const double open_s = 5.0 + 1.7 * seed;
+    double t_s = 0.0;
+    while (t_s < open_s) t_s = nextSample(source).imu.t_s;
+    wizard.setSide(ArmSide::kRight);
+    wizard.next();
+    wizard.setMeasuredSegments(0.30, 0.25);
+    wizard.next();
+    std::vector<std::string> failures;
+    double mag_begin_s = 0.0, mag_s = 0.0, mag_coverage = 0.0;
+    while (wizard.step() != calibration::WizardStep::kDone && t_s < open_s + 120.0) {
+      const RawSample s = nextSample(source);
+      t_s = s.imu.t_s;
+      REQUIRE(s.truth.has_value());
+      wizard.feed(s.imu, s.pot_counts);  // what ViewerSession::feedWizard hands it
+      const sim::PersonCue cue = sim::cueForWizard(wizard);
+      person->setCue(cue);               // what ViewerSession::views sets every frame
+      if (wizard.phase() == calibration::StepPhase::kWaiting && person->following() == cue && person->settled()) {
+        wizard.begin();
+        if (wizard.step() == calibration::WizardStep::kMagnetometer) mag_begin_s = t_s;
+      } else if (wizard.phase() == calibration::StepPhase::kPassed) {
+        if (wizard.step() == calibration::WizardStep::kMagnetometer) {
+          mag_s = t_s - mag_begin_s;
+          mag_coverage = wizard.magFit()->coverage_fraction;
+        }
+        wizard.next();
+      } else if (wizard.phase() == calibration::StepPhase::kFailed) {
+        failures.push_back(std::string(calibration::wizardStepName(wizard.step())) + ": " + wizard.message());
+        wizard.begin();
+      }
+    }
+    MESSAGE("seed " << seed << ": the whole wizard took " << t_s - open_s << " s of source time; the magnetometer "
+                    << mag_s << " s to " << 100.0 * mag_coverage << " % coverage");
+    CHECK(failures.empty());
+    for (const std::string& f : failures) MESSAGE(f);
+    CHECK(wizard.complete());
+    // The steps' own lengths: pot 2 x 1 s, gyro 3 s, T-pose 3 s, the turns until 60 % coverage,
+    // plus the moves between poses; 60 s is the magnetometer step's own limit alone.
+    CHECK(t_s - open_s < 60.0);
+    // The results are the simulated sensor's: its pot maps 0 and 90 degrees, the field is 48 uT.
+    REQUIRE(wizard.profile().potentiometer);
+    REQUIRE(wizard.profile().magnetometer);
+    CHECK(wizard.profile().magnetometer->field_norm_ut == doctest::Approx(48.0).epsilon(0.05));  // noise, soft iron 1 %
+  }
+}
+
+TEST_CASE("SimulatorSource: cue changes keep the truth continuous and suspend the loops (seed 2)") {
+  SimulatorSourceParams params;
+  params.motion.seed = 2;
+  params.motion.duration_s = 8.0;  // loops of 8 s: a cue held longer must not be cut by one
+  params.speed = 100.0;
+  auto person = std::make_shared<SimulatedPersonControl>();
+  SimulatorSource source(params, person);
+  // Cues given mid-move (6.3 s: the motion runs from 5 s on) and mid-turn.
+  const std::vector<std::pair<double, sim::PersonCue>> script = {
+      {6.3, sim::PersonCue::kTPose},      {9.0, sim::PersonCue::kTurnEveryWay}, {14.1, sim::PersonCue::kElbowFlexed},
+      {17.0, sim::PersonCue::kHoldStill}, {18.0, sim::PersonCue::kTurnEveryWay}, {21.7, sim::PersonCue::kFreeMotion}};
+  std::size_t next_cue = 0;
+  std::optional<RawSample> previous;
+  double max_step_deg = 0.0, max_elbow_step_deg = 0.0, max_accel_mps2 = 0.0;
+  std::vector<double> restarts_s;
+  while (true) {
+    const RawSample s = nextSample(source);
+    if (s.imu.t_s > 40.0) break;
+    if (next_cue < script.size() && s.imu.t_s >= script[next_cue].first) person->setCue(script[next_cue++].second);
+    if (s.restart) restarts_s.push_back(s.imu.t_s);
+    max_accel_mps2 = std::max(max_accel_mps2, s.imu.accel_sensor_mps2.norm());
+    if (previous && !s.restart) {
+      max_step_deg = std::max(max_step_deg, so3::angleBetween(previous->truth->q_G_from_upperarm, s.truth->q_G_from_upperarm) * kDegPerRad);
+      max_elbow_step_deg = std::max(max_elbow_step_deg, std::abs(s.truth->elbow_rad - previous->truth->elbow_rad) * kDegPerRad);
+    }
+    previous = s;
+  }
+  MESSAGE("largest step between samples: upper arm " << max_step_deg << " deg, elbow " << max_elbow_step_deg
+                                                     << " deg; largest |accel| " << max_accel_mps2 << " m/s^2");
+  // A person's arm turns at most a few hundred deg/s: <= 3 deg per 10 ms sample. A jump to a
+  // cue's pose would be tens of degrees, and a move cut short (a step in velocity) a spike in
+  // the accelerometer far above 3 g (the free motion's own peaks are below 1.5 g).
+  CHECK(max_step_deg < 3.0);
+  CHECK(max_elbow_step_deg < 3.0);
+  CHECK(max_accel_mps2 < 3.0 * kStandardGravityMps2);
+  // Restarts: the start; none while the cues ran (from at most 9 s to 21.7 s, longer than a
+  // loop); one once the free motion starts again from its T-pose after the last cue (the
+  // reaction, the move under way, the move to the T-pose: a few s), then a loop (8 s) later.
+  REQUIRE(restarts_s.size() >= 3);
+  CHECK(restarts_s[0] == 0.0);
+  const auto after_cues = std::find_if(restarts_s.begin(), restarts_s.end(), [](double t) { return t > 9.0; });
+  REQUIRE(after_cues + 1 < restarts_s.end());
+  CHECK(*after_cues > 22.2);
+  CHECK(*after_cues < 28.0);
+  CHECK(*(after_cues + 1) - *after_cues == doctest::Approx(8.01));  // 801 samples per loop
+  CHECK(person->following() == sim::PersonCue::kFreeMotion);
 }
 
 TEST_CASE("ReplaySource: real-time pace, pause, seek and the end of the recording") {

@@ -1,4 +1,5 @@
-// Simulator: motion library (arm_motion.hpp) and sensor model (sensor_model.hpp).
+// Simulator: motion library (arm_motion.hpp), the cued person (person.hpp) and sensor model
+// (sensor_model.hpp).
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -6,10 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "armtracker/calibration/magnetometer.hpp"
 #include "armtracker/conventions.hpp"
 #include "armtracker/kinematics/arm_kinematics.hpp"
 #include "armtracker/math/so3.hpp"
 #include "armtracker/sim/arm_motion.hpp"
+#include "armtracker/sim/person.hpp"
 #include "armtracker/sim/sensor_model.hpp"
 #include "armtracker/sim/sensor_params_io.hpp"
 
@@ -426,4 +429,98 @@ TEST_CASE("sim: sensor parameters from a file, and its mistakes named by line") 
   CHECK_THROWS_WITH(sim::parseSensorParams("mag_disturbance = 1 2 3\n", "s.txt", untouched), doctest::Contains("start_s duration_s x y z"));
   CHECK_THROWS_WITH(sim::parseSensorParams("rate_hz = -5\n", "s.txt", untouched), doctest::Contains("rate_hz"));
   CHECK(untouched.mag_disturbances.empty());
+}
+
+TEST_CASE("sim: a trajectory through explicit via-poses equals the spec's; poseAt and rest times invert it") {
+  const sim::MotionSpec s = spec(sim::Motion::kGivingDirections, sim::Speed::kMedium, 12.0, 4);
+  const sim::ArmTrajectory from_spec(s);
+  const sim::ArmTrajectory from_via(from_spec.viaPoses());
+  for (double t = -0.5; t < 13.0; t += 0.037) {
+    // Same via-poses, same arithmetic: equal to rounding, which angleBetween resolves only to
+    // ~3e-8 rad (2·acos of 1 − 1 ulp).
+    CHECK(angleBetween(from_spec.q_G_from_upperarm(t), from_via.q_G_from_upperarm(t)) < 1e-7);
+    // poseAt gives back the joint coordinates: the rotation and elbow they make are the same.
+    const sim::JointPose pose = from_via.poseAt(t);
+    CHECK(angleBetween(sim::shoulderRotation(pose), from_via.q_G_from_upperarm(t)) < 1e-7);  // atan2/hypot round trip, as above
+    CHECK(pose.elbow_rad == doctest::Approx(from_via.elbow_rad(t)).epsilon(1e-12));
+    // The next rest time is at or after t, and the arm is still there (every via-pose is at rest).
+    const double rest_s = from_via.nextRestTime_s(t);
+    CHECK(rest_s >= t);
+    CHECK(from_via.angularVelocity_upperarm_rad_s(rest_s).norm() < 1e-3);  // central difference across a via-pose: O(h)
+  }
+  // Inside the T-pose hold the arm is at rest now; mid-move, at the end of that move.
+  CHECK(from_via.nextRestTime_s(1.0) == 1.0);
+  const double mid_move_s = 0.5 * (from_via.viaPoses()[1].t_s + from_via.viaPoses()[2].t_s);
+  CHECK(from_via.nextRestTime_s(mid_move_s) == from_via.viaPoses()[2].t_s);
+
+  std::vector<sim::ViaPose> bad = from_spec.viaPoses();
+  bad[3].pose.elevation_rad = 4.0;
+  CHECK_THROWS_WITH_AS(sim::ArmTrajectory{bad}, doctest::Contains("via_poses[3].pose.elevation_rad = 4"), std::invalid_argument);
+  bad = from_spec.viaPoses();
+  bad[2].t_s = bad[1].t_s - 1.0;
+  CHECK_THROWS_WITH_AS(sim::ArmTrajectory{bad}, doctest::Contains("via_poses[2].t_s"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(sim::ArmTrajectory{std::vector<sim::ViaPose>{}}, doctest::Contains("no via-poses"), std::invalid_argument);
+}
+
+TEST_CASE("sim: a cue's via-poses start where the arm is and end in the cue's pose") {
+  const sim::PersonParams params;
+  const sim::JointPose from{0.3, 1.2, -0.4, 0.7};
+  for (const sim::PersonCue cue : {sim::PersonCue::kHoldStill, sim::PersonCue::kElbowExtended, sim::PersonCue::kElbowFlexed,
+                                   sim::PersonCue::kTurnEveryWay, sim::PersonCue::kTPose, sim::PersonCue::kFreeMotion}) {
+    INFO(sim::personCueName(cue));
+    const std::vector<sim::ViaPose> via = sim::cueViaPoses(cue, from, 7.0, params);
+    REQUIRE_FALSE(via.empty());
+    CHECK(via.front().t_s == 7.0);
+    CHECK(angleBetween(sim::shoulderRotation(via.front().pose), sim::shoulderRotation(from)) == 0.0);
+    const sim::JointPose& last = via.back().pose;
+    switch (cue) {
+      case sim::PersonCue::kHoldStill: CHECK(via.size() == 1); break;
+      case sim::PersonCue::kElbowExtended: CHECK(last.elbow_rad == 0.0); break;
+      case sim::PersonCue::kElbowFlexed: CHECK(last.elbow_rad * kDegPerRad == doctest::Approx(90.0)); break;
+      case sim::PersonCue::kTPose:
+      case sim::PersonCue::kFreeMotion:
+        CHECK(angleBetween(sim::shoulderRotation(last), Quaterniond::Identity()) < 1e-7);  // angleBetween's resolution
+        CHECK(last.elbow_rad * kDegPerRad == doctest::Approx(5.0));
+        break;
+      case sim::PersonCue::kTurnEveryWay:
+        // Every turn of every run through the sequence is slow: its mean rate (distance over
+        // duration) at most turn_rate_rad_s, a pause after it.
+        CHECK(via.size() == 2 + 2 * (10 * static_cast<std::size_t>(params.turn_cycles) - 1));
+        for (std::size_t i = 3; i < via.size(); i += 2) {
+          CHECK(sim::poseDistance_rad(via[i - 1].pose, via[i].pose) / (via[i].t_s - via[i - 1].t_s) <=
+                params.turn_rate_rad_s * (1.0 + 1e-12));  // rounding of the division
+          CHECK(via[i - 1].t_s - via[i - 2].t_s == doctest::Approx(params.turn_hold_s));
+        }
+        break;
+    }
+    // A trajectory through them is valid (within the joint limits, times in order).
+    CHECK_NOTHROW(sim::ArmTrajectory{via});
+  }
+  sim::PersonParams bad;
+  bad.reaction_s = -1.0;
+  CHECK_THROWS_WITH_AS(bad.validate(), doctest::Contains("PersonParams.reaction_s = -1"), std::invalid_argument);
+}
+
+TEST_CASE("sim: turning every way sweeps the field seen by the IMU over most of the sphere, slowly") {
+  const sim::PersonParams params;
+  const sim::JointPose tpose{0.0, 90.0 * kRadPerDeg, 0.0, 5.0 * kRadPerDeg};
+  const std::vector<sim::ViaPose> via = sim::cueViaPoses(sim::PersonCue::kTurnEveryWay, tpose, 0.0, params);
+  const sim::ArmTrajectory trajectory(via);
+  // One run through the sequence: from the first turn's pose (via[1]) to its return there.
+  const double cycle_start_s = via[1].t_s;
+  const double cycle_end_s = via[1 + 2 * 10].t_s;
+  std::vector<Vector3d> field_sensor_ut;
+  double peak_rate_rad_s = 0.0;
+  for (const sim::SimSample& s : sim::simulate(trajectory, sim::SensorModelParams::ideal(), geometry(), cycle_end_s, 3)) {
+    peak_rate_rad_s = std::max(peak_rate_rad_s, s.imu.gyro_sensor_rad_s.norm());
+    if (s.t_s >= cycle_start_s) field_sensor_ut.push_back(s.imu.mag_sensor_ut);
+  }
+  const double coverage = armtracker::calibration::sphereCoverageFraction(field_sensor_ut);
+  MESSAGE("one run of the turns: " << cycle_end_s - cycle_start_s << " s, field coverage " << 100.0 * coverage
+                                   << " %, peak rate " << peak_rate_rad_s * kDegPerRad << " deg/s");
+  // The wizard asks for 60 % (MagCalibrationParams::min_coverage_fraction): one run gives a
+  // margin well over it, within the wizard's 60 s.
+  CHECK(coverage > 0.75);
+  CHECK(cycle_end_s - cycle_start_s < 45.0);
+  CHECK(peak_rate_rad_s * kDegPerRad < 200.0);  // slow turns: minimum-jerk peaks of ~100 deg/s per coordinate
 }

@@ -57,6 +57,7 @@ void SimulatorSourceParams::validate() const {
   motion.validate();
   sensors.validate();
   geometry.validate();
+  person.validate();
   if (!std::isfinite(seconds) || seconds < 0.0 || seconds > 1e6) {
     throw std::invalid_argument("SimulatorSourceParams.seconds = " + std::to_string(seconds) +
                                 " s, expected [0, 1e6] (0 = loop forever)");

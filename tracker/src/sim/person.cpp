@@ -51,20 +51,24 @@ void PersonParams::validate() const {
   checkRange("reaction_s", reaction_s, 0.0, 10.0, "s");
   checkRange("move_base_s", move_base_s, 0.1, 10.0, "s");
   checkRange("move_rate_rad_s", move_rate_rad_s, 1e-6, 10.0, "rad/s");
-  checkRange("turn_segment_s", turn_segment_s, 0.2, 20.0, "s");
+  checkRange("turn_rate_rad_s", turn_rate_rad_s, 1e-6, 10.0, "rad/s");
+  checkRange("turn_min_s", turn_min_s, 0.2, 20.0, "s");
   checkRange("turn_hold_s", turn_hold_s, 0.0, 5.0, "s");
   checkRange("turn_cycles", turn_cycles, 1.0, 100.0, "");
   checkRange("flexed_elbow_deg", flexed_elbow_deg, 0.0, kElbowMaxRad * kDegPerRad, "deg");
   checkRange("tpose_elbow_deg", tpose_elbow_deg, 0.0, kElbowMaxRad * kDegPerRad, "deg");
 }
 
-double moveDuration_s(const JointPose& from, const JointPose& to, const PersonParams& params) {
+double poseDistance_rad(const JointPose& from, const JointPose& to) {
   // The interpolated coordinates are the swing σ = β(cos φ, sin φ), γ and θ (arm_motion.hpp).
   const Eigen::Vector2d swing_from = from.elevation_rad * Eigen::Vector2d(std::cos(from.plane_rad), std::sin(from.plane_rad));
   const Eigen::Vector2d swing_to = to.elevation_rad * Eigen::Vector2d(std::cos(to.plane_rad), std::sin(to.plane_rad));
-  const double distance_rad = std::max({(swing_to - swing_from).norm(), std::abs(to.axial_rad - from.axial_rad),
-                                        std::abs(to.elbow_rad - from.elbow_rad)});
-  return params.move_base_s + distance_rad / params.move_rate_rad_s;
+  return std::max({(swing_to - swing_from).norm(), std::abs(to.axial_rad - from.axial_rad),
+                   std::abs(to.elbow_rad - from.elbow_rad)});
+}
+
+double moveDuration_s(const JointPose& from, const JointPose& to, const PersonParams& params) {
+  return params.move_base_s + poseDistance_rad(from, to) / params.move_rate_rad_s;
 }
 
 std::vector<JointPose> turnEveryWayPoses() {
@@ -95,7 +99,8 @@ std::vector<ViaPose> cueViaPoses(PersonCue cue, const JointPose& from, double t0
       for (int cycle = 0; cycle < params.turn_cycles; ++cycle) {
         for (std::size_t i = cycle == 0 ? 1 : 0; i < turns.size(); ++i) {
           via.push_back({via.back().t_s + params.turn_hold_s, via.back().pose});
-          via.push_back({via.back().t_s + params.turn_segment_s, turns[i]});
+          const double turn_s = std::max(params.turn_min_s, poseDistance_rad(via.back().pose, turns[i]) / params.turn_rate_rad_s);
+          via.push_back({via.back().t_s + turn_s, turns[i]});
         }
       }
       break;

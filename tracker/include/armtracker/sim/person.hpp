@@ -39,10 +39,12 @@ struct PersonParams {
   // [0.1, 10] s and (0, 10] rad/s.
   double move_base_s = 0.6;
   double move_rate_rad_s = 1.2;
-  // Each turn of kTurnEveryWay, s, and the pause after it, s. Defaults 1.8 and 0.2 (slow
-  // enough that the filter and the magnetometer's fit see every direction). Ranges
-  // [0.2, 20] and [0, 5].
-  double turn_segment_s = 1.8;
+  // Pace of kTurnEveryWay's turns: each lasts its distance (as for a move) / this, at least
+  // turn_min_s, then pauses turn_hold_s. Defaults 0.9 rad/s (peaks of the minimum-jerk
+  // profile 1.875 × that, ~100°/s per joint coordinate: slow, smooth turns), 1 s and 0.2 s.
+  // Ranges (0, 10] rad/s, [0.2, 20] s, [0, 5] s.
+  double turn_rate_rad_s = 0.9;
+  double turn_min_s = 1.0;
   double turn_hold_s = 0.2;
   // Times kTurnEveryWay runs through its sequence before holding its last pose. Default 4
   // (well past the wizard's 60 s limit). Range [1, 100].
@@ -55,6 +57,8 @@ struct PersonParams {
   void validate() const;
 };
 
+// The largest change of a joint coordinate between two poses (|Δσ|, |Δγ|, |Δθ|), rad.
+double poseDistance_rad(const JointPose& from, const JointPose& to);
 // How long a move from `from` to `to` takes, s (PersonParams::move_base_s).
 double moveDuration_s(const JointPose& from, const JointPose& to, const PersonParams& params);
 
