@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <algorithm>
 #include <filesystem>
 #include <thread>
 
@@ -179,6 +180,52 @@ TEST_CASE("session: using a left-arm profile tracks (and, on the simulator, simu
   REQUIRE(waitFor([&] { return session.pipeline().latest().status == pipeline::TrackingStatus::kTracking; }));
   const pipeline::ArmState state = session.pipeline().latest();
   CHECK(state.elbow_G_m.x() < -0.2);
+  session.disconnect();
+}
+
+TEST_CASE("session: on the simulator the errors vs truth are the filter's real ones, and the wizard cues the person") {
+  pipeline::SimulatorSourceParams sim;
+  sim.motion.seed = 4;
+  sim.speed = 10.0;  // 1000 samples per wall second
+  ui::ViewerSession session(pipeline::PipelineParams{}, sim);
+  session.connect({ui::SourceKind::kSimulator, {}}, true);
+  REQUIRE(session.connected());
+  // 15-25 s of source time: tracking since the 5 s T-pose, in the first loop (30 s).
+  REQUIRE(waitFor([&] { return session.pipeline().latest().sample_counter > 2500; }));
+  const ui::FilterView& f = session.views().filter;
+  REQUIRE_FALSE(f.diagnostics.empty());
+  CHECK(f.diagnostics.back().has_truth);
+  REQUIRE(f.orientation_error_deg.size() == f.diagnostics.size());
+  std::vector<float> errors = f.orientation_error_deg;
+  std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
+  const double median_deg = errors[errors.size() / 2];
+  std::vector<float> wrist = f.wrist_error_cm;
+  std::nth_element(wrist.begin(), wrist.begin() + wrist.size() / 2, wrist.end());
+  MESSAGE("simulator, seed 4: median orientation error " << median_deg << " deg, wrist " << wrist[wrist.size() / 2] << " cm over "
+                                                         << errors.size() << " samples");
+  // The robust filter tracks the simulator to about 1 deg (`armtracker evaluate`: 1.3 deg RMSE
+  // on reach_forward); a truth in another frame, or the estimate compared with itself, would
+  // miss this band.
+  CHECK(median_deg < 5.0);
+  CHECK(median_deg > 0.05);
+  CHECK(wrist[wrist.size() / 2] < 5.0);
+
+  // The wizard's step reaches the simulated person through views(): the T-pose step asks for
+  // the T-pose, and the person takes it up.
+  ui::PanelEdits go;
+  go.calibration.go_to = calibration::WizardStep::kTPose;
+  session.apply(go);
+  session.views();
+  CHECK(session.simulatedPerson().cue() == sim::PersonCue::kTPose);
+  CHECK(waitFor([&] {
+    session.views();
+    return session.simulatedPerson().following() == sim::PersonCue::kTPose;
+  }));
+  ui::PanelEdits done;
+  done.calibration.go_to = calibration::WizardStep::kDone;
+  session.apply(done);
+  session.views();
+  CHECK(session.simulatedPerson().cue() == sim::PersonCue::kFreeMotion);
   session.disconnect();
 }
 
