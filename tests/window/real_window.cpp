@@ -4,6 +4,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <stb_image.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -261,5 +264,32 @@ int RealWindow::close() {
 }
 
 std::string RealWindow::log() const { return readFile(dir_ / "view.log"); }
+
+OrangeSplit orangeSplit(const fs::path& png, double view_width) {
+  int width = 0, height = 0, channels = 0;
+  unsigned char* data = stbi_load(png.c_str(), &width, &height, &channels, 3);
+  if (!data) throw std::runtime_error("real window: cannot read " + png.string());
+  const int x_end = std::min(width, static_cast<int>(view_width));
+  const auto at = [&](int x, int y) { return data + (static_cast<std::size_t>(y) * width + x) * 3; };
+  // Orange as tests/engine/test_screenshots.cpp tells it from skin, floor and background.
+  const auto orange = [](const unsigned char* p) { return p[0] > 90 && p[0] - p[2] > 60 && p[0] >= p[1]; };
+  const auto skin = [](const unsigned char* p) { return p[0] > 170 && p[2] > 150 && std::abs(p[0] - p[2]) < 40; };
+  double skin_x = 0.0;
+  long skin_n = 0;
+  for (int y = 50; y < height - 50; ++y) {
+    for (int x = 0; x < x_end; ++x) {
+      if (skin(at(x, y))) skin_x += x, ++skin_n;
+    }
+  }
+  OrangeSplit split;
+  const double centre = skin_n > 0 ? skin_x / static_cast<double>(skin_n) : 0.5 * x_end;
+  for (int y = 50; y < height - 50; ++y) {
+    for (int x = 0; x < x_end; ++x) {
+      if (orange(at(x, y))) (x < centre ? split.left : split.right)++;
+    }
+  }
+  stbi_image_free(data);
+  return split;
+}
 
 }  // namespace armtracker::test

@@ -23,6 +23,14 @@ struct Rgb {
   double r = 0, g = 0, b = 0;  // [0, 1]
 };
 
+// The tracked arm's orange pixels in a screenshot's view ([0, view_width) without its top and
+// bottom 50 px, where the banner and status bar go), either side of the figure's centre line
+// (the mean x of its light, near-grey skin pixels).
+struct OrangeSplit {
+  int left = 0, right = 0;
+};
+OrangeSplit orangeSplit(const std::filesystem::path& png, double view_width);
+
 class RealWindow {
  public:
   // Starts Xvfb (width × height) and the viewer (`view --size WxH ARGS`), and waits for the

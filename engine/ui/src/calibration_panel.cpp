@@ -92,6 +92,8 @@ void drawCalibrationPanel(const CalibrationView& view, CalibrationEdits& edits, 
               calibration::wizardStepName(wizard.step()));
   ImGui::TextColored(phaseColour(wizard.phase()), "[%s]", calibration::stepPhaseName(wizard.phase()));
   ImGui::TextWrapped("%s", wizard.message().c_str());
+  if (!view.simulated_person.empty()) ImGui::TextDisabled("Simulated person: %s", view.simulated_person.c_str());
+  probe::text("person", view.simulated_person);
   probe::text("wizard.step", calibration::wizardStepName(wizard.step()));
   probe::text("wizard.phase", calibration::stepPhaseName(wizard.phase()));
   probe::text("wizard.message", wizard.message());

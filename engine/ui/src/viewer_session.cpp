@@ -171,6 +171,20 @@ const PanelViews& ViewerSession::views() {
   CalibrationView& c = views_.calibration;
   c.wizard = &wizard_;
   c.status = calibration_status_;
+  c.simulated_person.clear();
+  if (pipeline_ && source_.kind == SourceKind::kSimulator) {
+    // Settled means settled in the pose of the cue it follows, which lags a new cue by the
+    // reaction time: only then is it holding what the wizard asks for now.
+    const sim::PersonCue wanted = person_control_->cue(), following = person_control_->following();
+    const std::string_view cue = sim::personCueName(wanted);
+    if (wanted == sim::PersonCue::kFreeMotion) {
+      c.simulated_person = "doing its own motion";
+    } else if (following == wanted && person_control_->settled()) {
+      c.simulated_person = "holding: " + std::string(cue) + (wizard_.phase() == calibration::StepPhase::kWaiting ? " (press Begin)" : "");
+    } else {
+      c.simulated_person = "moving: " + std::string(cue);
+    }
+  }
   FilterView& f = views_.filter;
   f.filter_name = params_.tracking.filter_name;
   f.config = config_;
@@ -314,7 +328,13 @@ void ViewerSession::applyCalibrationEdits(const CalibrationEdits& e) {
       if (source_.kind == SourceKind::kSimulator) factory_ = factoryFor(source_);
       startPipeline();
     }
-    calibration_status_ = "profile in use: the tracking restarted with its arm, lengths, elbow calibration and sensor corrections";
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "profile in use: %s arm, upper arm %.3f m, forearm %.3f m; the tracking restarted with them and the "
+                  "profile's elbow calibration and sensor corrections",
+                  profile.geometry.side == ArmSide::kLeft ? "left" : "right", profile.geometry.upper_arm_length_m,
+                  profile.geometry.forearm_length_m);
+    calibration_status_ = text;
   }
 }
 

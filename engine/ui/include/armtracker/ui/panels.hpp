@@ -39,6 +39,9 @@ struct CalibrationView {
   const calibration::CalibrationWizard* wizard = nullptr;
   std::vector<std::string> profiles;  // saved user names
   std::string status;                 // the last save/load result
+  // On the built-in simulator, what its person (who follows the wizard) is doing, e.g.
+  // "moving into the T-pose" or "holding the T-pose: press Begin"; empty on other sources.
+  std::string simulated_person;
 };
 void drawCalibrationPanel(const CalibrationView& view, CalibrationEdits& edits, CalibrationPanelState& state);
 
