@@ -1,6 +1,16 @@
 find_package(doctest REQUIRED)
 include(doctest)
 
+# ctest runs each doctest case by name (doctest_discover_tests), and CMake splits a name at a
+# ';' into two that match no case: such a test would "pass" without running. Refused here.
+file(GLOB_RECURSE ARMTRACKER_ALL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(source ${ARMTRACKER_ALL_TEST_SOURCES})
+  file(STRINGS ${source} split_names REGEX "TEST_CASE\\(\"[^\"]*;")
+  if(split_names)
+    message(FATAL_ERROR "${source}: a test case name holds a ';', which ctest would split (use ','): ${split_names}")
+  endif()
+endforeach()
+
 # Data that lives outside the repository (never copied in): tests that need it skip with a
 # message when it is absent, so the suite passes on a bare clone.
 get_filename_component(ARMTRACKER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)

@@ -141,7 +141,7 @@ TEST_CASE("loader: sparse accessors and normalised UNSIGNED_SHORT weights") {
   CHECK(report.warnings.empty());
 }
 
-TEST_CASE("loader: weights off 1 are renormalised with a warning; all-zero weights are rejected") {
+TEST_CASE("loader: weights off 1 are renormalised with a warning, all-zero weights are rejected") {
   GltfFixture f = test::skinnedQuad();
   f.putFloat(GltfFixture::kWeights + 3 * 16 + 4, 0.3f);  // vertex 3: 0.5 + 0.3
   assets::LoadReport report;

@@ -59,7 +59,7 @@ TEST_CASE("cli: track --device records live from virtual-device, with corruption
   fs::remove_all(dir);
 }
 
-TEST_CASE("cli: track --device with a path that does not exist names it; --seconds needs --device") {
+TEST_CASE("cli: track --device with a path that does not exist names it, --seconds needs --device") {
   const Result missing = run("track --device /nonexistent/ttyACM7 --seconds 0.3 --out /tmp/never.csv");
   CHECK(missing.status == 1);
   CHECK(missing.output.find("/nonexistent/ttyACM7: open failed: No such file or directory") != std::string::npos);

@@ -94,7 +94,7 @@ TEST_CASE("serial port over a pty: frames arrive, unplug is detected, replug at 
   CHECK(decoder.stats().lost_frames == 30);
 }
 
-TEST_CASE("serial port: errors name the path; bad baud rates are refused; a regular file is no tty") {
+TEST_CASE("serial port: errors name the path, bad baud rates are refused, a regular file is no tty") {
   CHECK_THROWS_WITH_AS(SerialPort("/nonexistent/ttyACM9", SerialParams{}),
                        doctest::Contains("/nonexistent/ttyACM9: open failed"), DeviceError);
   VirtualDevice device;

@@ -160,7 +160,7 @@ TEST_CASE("virtual UM7: reads, writes, commands and every error reply, as the da
   }
 }
 
-TEST_CASE("virtual UM7: health at its rate code; a baud too low for the rates overflows, and health says so") {
+TEST_CASE("virtual UM7: health at its rate code, a baud too low for the rates overflows, and health says so") {
   const std::vector<sim::SimSample> samples = motion(4.0);  // 401 samples at 100 Hz
   VirtualUm7Params params;
   params.health_code = 5;  // 2 Hz
@@ -245,7 +245,7 @@ TEST_CASE("UM7 sample assembly: every broadcast form gives the same samples") {
   }
 }
 
-TEST_CASE("UM7 sample assembly: a lost register drops its reading, never tears it; slow and absent magnetometers") {
+TEST_CASE("UM7 sample assembly: a lost register drops its reading, never tears it, slow and absent magnetometers") {
   const std::vector<sim::SimSample> samples = motion(2.0);  // 201 samples
   VirtualUm7Params params;
   params.broadcast = um7::Broadcast::kRaw;
@@ -369,7 +369,7 @@ struct SetupRun {
 
 }  // namespace
 
-TEST_CASE("UM7 setup: firmware, settings and rates, each acknowledged; the UM7 then broadcasts what was asked") {
+TEST_CASE("UM7 setup: firmware, settings and rates, each acknowledged, the UM7 then broadcasts what was asked") {
   VirtualUm7Params start;
   start.broadcast = um7::Broadcast::kProcessed;
   start.firmware = "U7AE";
@@ -420,7 +420,7 @@ TEST_CASE("UM7 setup: a baud change is a read-modify-write of CREG_COM_SETTINGS,
   CHECK(run.setup.summary() == "firmware U71C, all-raw at 100 Hz, health 1 Hz, 230400 baud");  // rates sent at the new rate
 }
 
-TEST_CASE("UM7 setup: damaged and unanswered requests are resent; refusals and silence end it with the reason") {
+TEST_CASE("UM7 setup: damaged and unanswered requests are resent, refusals and silence end it with the reason") {
   SUBCASE("the first request arrives damaged: the UM7's 0xFD reply makes the host resend at once") {
     SetupRun run({});
     int sends = 0;

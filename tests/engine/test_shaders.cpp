@@ -19,7 +19,7 @@ TEST_CASE("driver logs are rewritten to FILE:LINE, minus the lines the loader in
   CHECK(annotateShaderLog("no line reference here", "f.frag", 0) == "no line reference here");
 }
 
-TEST_CASE("a shader with an error fails with its file and line; a missing file is named") {
+TEST_CASE("a shader with an error fails with its file and line, a missing file is named") {
   armtracker::test::GlFixture gl;
   const auto dir = std::filesystem::temp_directory_path() / "armtracker_shader_test";
   std::filesystem::create_directories(dir);

@@ -144,7 +144,7 @@ TEST_CASE("reach: bad params name the field") {
   CHECK_THROWS_AS(ex::placeReachTargets(inside, ArmGeometry{}), std::runtime_error);
 }
 
-TEST_CASE("reach session: repetitions are touched targets; the overlay shows the active target") {
+TEST_CASE("reach session: repetitions are touched targets, the overlay shows the active target") {
   ex::ExerciseConfig c;
   c.kind = ex::ExerciseKind::kReach;
   ex::ExerciseSession s(c);
@@ -163,7 +163,7 @@ TEST_CASE("reach session: repetitions are touched targets; the overlay shows the
   CHECK(overlay.markers[1].position_G_m == mirror.results()[1].target.position_G_m);
 }
 
-TEST_CASE("session: only tracking pipeline states count; the T-pose window and a lost link do not") {
+TEST_CASE("session: only tracking pipeline states count, the T-pose window and a lost link do not") {
   ex::ExerciseConfig c;
   c.kind = ex::ExerciseKind::kRangeOfMotion;
   ex::ExerciseSession s(c);

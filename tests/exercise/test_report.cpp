@@ -91,7 +91,7 @@ TEST_CASE("report: a range-of-motion session's JSON, CSV and PNG re-read") {
   stbi_image_free(png);
 }
 
-TEST_CASE("report: reach targets and path statistics in the JSON; an unwritable directory is an error") {
+TEST_CASE("report: reach targets and path statistics in the JSON, an unwritable directory is an error") {
   ex::ExerciseConfig config;
   config.kind = ex::ExerciseKind::kReach;
   ex::ExerciseSession reach(config);

@@ -195,7 +195,7 @@ TEST_CASE("export: --lever-arm on|off tracks as track does and prints track's li
   CHECK(elbow_differing == 0);
 }
 
-TEST_CASE("export: track's other options — --init only as tpose, with the reason; --help lists them") {
+TEST_CASE("export: track's other options — --init only as tpose, with the reason, --help lists them") {
   const fs::path in = simulatedRecording();
   const fs::path bvh = scratchDir() / "export_init.bvh";
   const auto tpose = exportCommand("--in " + in.string() + " --format bvh --init tpose --lever-arm off --out " + bvh.string());

@@ -75,7 +75,7 @@ TEST_CASE("BVH: re-read, forward kinematics gives the tracked elbow and wrist at
   }
 }
 
-TEST_CASE("BVH: a coarser frame time resamples; the hierarchy's rest pose is the T-pose") {
+TEST_CASE("BVH: a coarser frame time resamples, the hierarchy's rest pose is the T-pose") {
   const Tracked t = trackSimulated(sim::Motion::kReachForward, ArmSide::kRight, 6.0, 2);
   const exports::BvhFile bvh = exports::parseBvh(exports::bvhText(t.track, ArmGeometry{}, 1.0 / 30.0), "x.bvh");
   CHECK(bvh.frames.size() == static_cast<std::size_t>(std::floor((t.track.t_s.back() - t.track.t_s.front()) * 30.0 + 1e-9)) + 1);

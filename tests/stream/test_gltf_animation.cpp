@@ -48,7 +48,7 @@ std::vector<std::uint8_t> skeletonGlb(const HumanoidSkeleton& s) {
 
 }  // namespace
 
-TEST_CASE("glTF animation: validator reports 0 errors; re-read keys reproduce the tracked wrist") {
+TEST_CASE("glTF animation: validator reports 0 errors, re-read keys reproduce the tracked wrist") {
   sim::MotionSpec spec;
   spec.motion = sim::Motion::kHandToMouth;
   spec.duration_s = 8.0;

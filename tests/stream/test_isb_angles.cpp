@@ -58,7 +58,7 @@ TEST_CASE("ISB: forward flexion 90° gives plane 90°, elevation 90°, axial −
   CHECK((elbowDirection(sim::shoulderRotation(p), ArmSide::kRight) - Eigen::Vector3d::UnitY()).norm() < 1e-12);
 }
 
-TEST_CASE("ISB: extension behind the body has plane −90°; overhead is elevation 180°") {
+TEST_CASE("ISB: extension behind the body has plane −90°, overhead is elevation 180°") {
   const IsbArmAngles back = anglesOfSimPose(-90, 40, 0);
   CHECK(back.plane_of_elevation_rad * kDegPerRad == doctest::Approx(-90.0));
   CHECK(back.elevation_rad * kDegPerRad == doctest::Approx(40.0));

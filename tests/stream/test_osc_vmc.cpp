@@ -33,7 +33,7 @@ TEST_CASE("OSC: int message, address padded with one NUL to 12 bytes") {
   CHECK(out == expected);
 }
 
-TEST_CASE("OSC: a 4-byte string takes 4 NULs; float big-endian; negative int two's complement") {
+TEST_CASE("OSC: a 4-byte string takes 4 NULs, float big-endian, negative int two's complement") {
   std::vector<std::uint8_t> out;
   appendOscMessage(out, "/abc", {1.0f, std::string_view("ab"), std::int32_t{-2}});
   const auto expected = bytes({'/', 'a', 'b', 'c', 0, 0, 0, 0,  //

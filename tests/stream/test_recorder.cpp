@@ -90,7 +90,7 @@ void checkRowsMatch(const fs::path& file, const std::vector<io::RecordRow>& rows
 
 }  // namespace
 
-TEST_CASE("recorder: the file reads back exactly with the project's reader; no line crosses a page") {
+TEST_CASE("recorder: the file reads back exactly with the project's reader, no line crosses a page") {
   const fs::path file = scratch("recorder_roundtrip.csv");
   const auto rows = simulatedRows(8.0);
   {
@@ -208,7 +208,7 @@ TEST_CASE("recorder: kill -9 while writing flat out never leaves a torn line") {
   }
 }
 
-TEST_CASE("recorder: an unwritable path is reported once in the status; append keeps working") {
+TEST_CASE("recorder: an unwritable path is reported once in the status, append keeps working") {
   io::Recorder recorder({.file = "/nonexistent-dir-armtracker/rec.csv"});
   const auto rows = simulatedRows(0.2);
   for (const auto& r : rows) recorder.append(r);  // must not throw or block
@@ -219,7 +219,7 @@ TEST_CASE("recorder: an unwritable path is reported once in the status; append k
   CHECK(st.rows_written == 0);
 }
 
-TEST_CASE("recorder: a full disk (/dev/full: ENOSPC) is reported; later rows are dropped") {
+TEST_CASE("recorder: a full disk (/dev/full: ENOSPC) is reported, later rows are dropped") {
   if (!fs::exists("/dev/full")) {
     MESSAGE("skipped: no /dev/full");
     return;

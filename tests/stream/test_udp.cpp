@@ -48,7 +48,7 @@ TEST_CASE("destination: HOST:PORT, PORT, HOST, and errors that name the text") {
   }
 }
 
-TEST_CASE("UDP: the pose datagram arrives intact on loopback; failures are counted, not thrown") {
+TEST_CASE("UDP: the pose datagram arrives intact on loopback, failures are counted, not thrown") {
   test::LoopbackReceiver receiver;
   UdpSender sender({"127.0.0.1", receiver.port()});
   PoseFrame f;

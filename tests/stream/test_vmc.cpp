@@ -100,7 +100,7 @@ TEST_CASE("VMC rig of a drawn model: at the T-pose, normalised bones are identit
   CHECK(pose.bones[3].position_unity_m.isApprox(Eigen::Vector3d(0.25, 0.0, 0.0), 1e-6));
 }
 
-TEST_CASE("VMC: both forms put the elbow and wrist where eqs. (5)-(6) do; non-normalised rotations are the drawn ones") {
+TEST_CASE("VMC: both forms put the elbow and wrist where eqs. (5)-(6) do, non-normalised rotations are the drawn ones") {
   std::mt19937 rng(11);  // fixed seed
   std::uniform_real_distribution<double> flexion(0.0, 2.6);
   for (const float arm_down_deg : {0.0f, 45.0f}) {  // a T-pose and an A-pose model

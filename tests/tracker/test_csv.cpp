@@ -123,7 +123,7 @@ TEST_CASE("CSV: nan, NaN, inf, -inf parse as the IEEE values") {
   CHECK(table.values[1][2] == std::numeric_limits<double>::infinity());
 }
 
-TEST_CASE("CSV: optional columns that are absent are not listed; order is as requested") {
+TEST_CASE("CSV: optional columns that are absent are not listed, order is as requested") {
   const CsvColumns table =
       parseCsvColumns("q_x,t,q_w\n2,1,3\n", "opt.csv", {"t"}, {"q_w", "movement", "q_x"});
   CHECK(table.names == std::vector<std::string>{"t", "q_w", "q_x"});

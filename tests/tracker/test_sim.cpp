@@ -50,7 +50,7 @@ double minimumJerk(double s) { return 10.0 * std::pow(s, 3) - 15.0 * std::pow(s,
 
 }  // namespace
 
-TEST_CASE("sim: motion and speed names round-trip; unknown names list the valid ones") {
+TEST_CASE("sim: motion and speed names round-trip, unknown names list the valid ones") {
   for (const sim::Motion motion : sim::kAllMotions) CHECK(sim::parseMotion(sim::motionName(motion)) == motion);
   for (const sim::Speed speed : sim::kAllSpeeds) CHECK(sim::parseSpeed(sim::speedName(speed)) == speed);
   CHECK(sim::parseMotion("hand_to_mouth") == sim::Motion::kHandToMouth);
@@ -142,7 +142,7 @@ TEST_CASE("sim: via-poses are hit at rest and segments follow the minimum-jerk p
   CHECK(trajectory.endTime_s() >= 20.0);
 }
 
-TEST_CASE("sim: joint limits hold for every motion and speed; rates stay human") {
+TEST_CASE("sim: joint limits hold for every motion and speed, rates stay human") {
   for (const sim::Motion motion : sim::kAllMotions) {
     for (const sim::Speed speed : sim::kAllSpeeds) {
       for (const unsigned seed : {0U, 1U, 2U}) {
@@ -302,7 +302,7 @@ TEST_CASE("sim: uniform rotation about the shoulder shows the centripetal term t
   }
 }
 
-TEST_CASE("sim: magnetometer reads the documented field; disturbances add to it") {
+TEST_CASE("sim: magnetometer reads the documented field, disturbances add to it") {
   sim::SensorModelParams params = sim::SensorModelParams::ideal();
   params.mag_disturbances.push_back({1.0, 0.5, Vector3d(20.0, 0.0, 0.0)});
   const sim::ArmTrajectory trajectory(spec(sim::Motion::kReachForward, sim::Speed::kMedium, 5.0, 1));
@@ -431,7 +431,7 @@ TEST_CASE("sim: sensor parameters from a file, and its mistakes named by line") 
   CHECK(untouched.mag_disturbances.empty());
 }
 
-TEST_CASE("sim: a trajectory through explicit via-poses equals the spec's; poseAt and rest times invert it") {
+TEST_CASE("sim: a trajectory through explicit via-poses equals the spec's, poseAt and rest times invert it") {
   const sim::MotionSpec s = spec(sim::Motion::kGivingDirections, sim::Speed::kMedium, 12.0, 4);
   const sim::ArmTrajectory from_spec(s);
   const sim::ArmTrajectory from_via(from_spec.viaPoses());

@@ -94,7 +94,7 @@ TEST_CASE("malformed profiles: each error names the file and the field") {
   }
 }
 
-TEST_CASE("preset JSON round trip; unknown keys, non-numbers and invalid values name the field") {
+TEST_CASE("preset JSON round trip, unknown keys, non-numbers and invalid values name the field") {
   ui::FilterPreset preset;
   preset.filter_name = "paper";
   preset.config.robust.mag_heading_noise_rad = 0.123;

@@ -7,7 +7,7 @@
 
 namespace armtracker {
 
-TEST_CASE("device panel: choices follow the running source; Connect asks for what they say") {
+TEST_CASE("device panel: choices follow the running source, Connect asks for what they say") {
   ui::DeviceView view;
   view.ports = {"/dev/ttyACM0", "/tmp/vdev/tty"};
   view.source.kind = ui::SourceKind::kSerial;

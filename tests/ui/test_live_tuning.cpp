@@ -119,7 +119,7 @@ TEST_CASE("submitFilterConfig while the pipeline runs: applied between samples, 
   CHECK(max_step_deg < 3.0);
 }
 
-TEST_CASE("a bad submitted config is rejected at once, naming the field; the running one stays") {
+TEST_CASE("a bad submitted config is rejected at once, naming the field, the running one stays") {
   pipeline::PipelineParams params;
   pipeline::Pipeline pipe(params, [] { return std::make_unique<pipeline::SimulatorSource>(pipeline::SimulatorSourceParams{}); });
   FilterConfig config;

@@ -32,7 +32,7 @@ TEST_CASE("chi-square quantiles match the tables for 1..3 degrees of freedom") {
   CHECK_THROWS_AS(tuning::chiSquareQuantile(1, 1.0), std::invalid_argument);
 }
 
-TEST_CASE("windowed NIS of true chi-square samples is consistent; scaled ones are not") {
+TEST_CASE("windowed NIS of true chi-square samples is consistent, scaled ones are not") {
   std::mt19937 rng(11);
   std::normal_distribution<double> n(0.0, 1.0);
   for (int dof = 1; dof <= 3; ++dof) {

@@ -101,7 +101,7 @@ TEST_CASE("session: replay controls, live tuning and truth errors reach the pipe
   }
 }
 
-TEST_CASE("session: presets and profiles saved and loaded through the panels' edits; the recorder hook") {
+TEST_CASE("session: presets and profiles saved and loaded through the panels' edits, the recorder hook") {
   const std::filesystem::path dir = std::filesystem::path(ARMTRACKER_BINARY_DIR) / "ui-test-session-config";
   std::filesystem::remove_all(dir);
   const char* old_xdg = std::getenv("XDG_CONFIG_HOME");
@@ -229,7 +229,7 @@ TEST_CASE("session: on the simulator the errors vs truth are the filter's real o
   session.disconnect();
 }
 
-TEST_CASE("session: a recording that cannot be started is an error at once, in red; a failed stop says so") {
+TEST_CASE("session: a recording that cannot be started is an error at once, in red, a failed stop says so") {
   ui::RecorderHooks hooks;
   hooks.start = [](const std::string& f) {
     if (f.find("missing/") != std::string::npos) throw std::runtime_error("cannot open for writing '" + f + "': No such file or directory");
@@ -255,7 +255,7 @@ TEST_CASE("session: a recording that cannot be started is an error at once, in r
   CHECK(session.views().recording.status_is_error);
 }
 
-TEST_CASE("session: the virtual device as a UM7 connected directly; the device view shows its setup and health") {
+TEST_CASE("session: the virtual device as a UM7 connected directly, the device view shows its setup and health") {
   ui::ViewerSession session(pipeline::PipelineParams{}, pipeline::SimulatorSourceParams{});
   ui::SourceRequest request{ui::SourceKind::kVirtualDevice, {}};
   request.device.protocol = device::WireProtocol::kUm7;

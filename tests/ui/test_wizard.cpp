@@ -59,7 +59,7 @@ TEST_CASE("wizard: steps run in order, back and skip keep the profile") {
   CHECK(wizard.step() == WizardStep::kDone);
 }
 
-TEST_CASE("wizard: each step's outcome is kept; Done is complete only when every sensor step passed") {
+TEST_CASE("wizard: each step's outcome is kept, Done is complete only when every sensor step passed") {
   CalibrationWizard wizard;
   wizard.setSide(ArmSide::kLeft);
   CHECK(wizard.outcome(WizardStep::kArm) == calibration::StepOutcome::kPassed);
@@ -91,7 +91,7 @@ TEST_CASE("wizard: each step's outcome is kept; Done is complete only when every
   CHECK(wizard.message().find("Calibration complete") == std::string::npos);
 }
 
-TEST_CASE("wizard: segment lengths from height are 0.186 H and 0.146 H; measured ones are checked") {
+TEST_CASE("wizard: segment lengths from height are 0.186 H and 0.146 H, measured ones are checked") {
   CalibrationWizard wizard;
   wizard.goTo(WizardStep::kSegments);
   wizard.setSegmentsFromHeight(1.80);

@@ -21,7 +21,7 @@ double secondsSinceSample(const std::string& banner) {
 
 }  // namespace
 
-TEST_CASE("window: a device that stops gets a red LINK LOST overlay counting the seconds; the Device tab names it; Disconnect") {
+TEST_CASE("window: a device that stops gets a red LINK LOST overlay counting the seconds, the Device tab names it, Disconnect") {
   SKIP_WITHOUT_WINDOW_TOOLS();
   TempDir dir;
   const auto tty = dir / "tty";

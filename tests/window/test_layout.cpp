@@ -5,7 +5,7 @@
 
 namespace armtracker::test {
 
-TEST_CASE("window: the panels dock beside the view; dragging their edge resizes both; A+, Ctrl+minus scale the text; P hides them") {
+TEST_CASE("window: the panels dock beside the view, dragging their edge resizes both, A+, Ctrl+minus scale the text, P hides them") {
   SKIP_WITHOUT_WINDOW_TOOLS();
   TempDir dir;
   RealWindow w(dir / "", "--seconds 180");

@@ -9,7 +9,7 @@
 
 namespace armtracker::test {
 
-TEST_CASE("window: Record to a folder that does not exist fails at once in red; Record then Stop writes the named file") {
+TEST_CASE("window: Record to a folder that does not exist fails at once in red, Record then Stop writes the named file") {
   SKIP_WITHOUT_WINDOW_TOOLS();
   TempDir dir;
   RealWindow w(dir / "", "--seconds 180");

@@ -17,7 +17,7 @@ void captureStep(RealWindow& w, const std::string& step, const std::string& butt
 
 }  // namespace
 
-TEST_CASE("window: the wizard clicked through on the simulator ends complete; the left arm's profile moves the highlight") {
+TEST_CASE("window: the wizard clicked through on the simulator ends complete, the left arm's profile moves the highlight") {
   SKIP_WITHOUT_WINDOW_TOOLS();
   TempDir dir;
   RealWindow w(dir / "", "--seconds 400");
