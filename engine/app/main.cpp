@@ -97,7 +97,7 @@ const std::vector<Command>& commands() {
        "recording (--replay, looping; --speed X paces it), or a tracker on a\n"
        "serial port (--device, with the device options below; `armtracker virtual-device` makes one\n"
        "without hardware). The ImGui panels (calibration, tuning, device, recording) are docked at\n"
-       "the right (P toggles them).\n"
+       "the right, beside the view (P toggles them).\n"
        "--record writes the live stream (crash-safe) in the recording format (a file that cannot be\n"
        "made stops the run at once, exit status 2); the pose datagram goes\n"
        "to --udp (default 127.0.0.1:39545; --no-udp: none) and VMC over OSC to --vmc (port 39539 if\n"
@@ -112,7 +112,9 @@ const std::vector<Command>& commands() {
        "armtracker-view.png). Prints frame time, the newest sample's age when its frame is submitted,\n"
        "and the link statistics.\n"
        "Window: drag to orbit (left) or pan (right), wheel to zoom, 1-4 camera presets, T trails,\n"
-       "G sensor axes, P panels, Esc quits; shaders in shaders/ reload when saved.\n"
+       "G sensor axes, P panels, Ctrl+plus / Ctrl+minus / Ctrl+0 text size (or A+ / A- at the tabs'\n"
+       "end), drag the panels' left edge to resize them, Esc quits; shaders in shaders/ reload when\n"
+       "saved. A status bar under the view shows the source, rate, link, fps and the sample's age.\n"
        "\n",
        runView},
       {"screenshot", "render one frame headless (EGL) to a PNG: a given pose, or a recording at time T",

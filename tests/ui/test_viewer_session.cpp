@@ -183,6 +183,17 @@ TEST_CASE("session: using a left-arm profile tracks (and, on the simulator, simu
   session.disconnect();
 }
 
+TEST_CASE("session: the wizard starts from the arm on the command line (--side left, its lengths)") {
+  pipeline::PipelineParams params;
+  params.tracking.geometry.side = ArmSide::kLeft;
+  params.tracking.geometry.upper_arm_length_m = 0.33;
+  ui::ViewerSession session(params, pipeline::SimulatorSourceParams{});
+  const calibration::CalibrationWizard* wizard = session.views().calibration.wizard;
+  REQUIRE(wizard != nullptr);
+  CHECK(wizard->profile().geometry.side == ArmSide::kLeft);
+  CHECK(wizard->profile().geometry.upper_arm_length_m == doctest::Approx(0.33));
+}
+
 TEST_CASE("session: on the simulator the errors vs truth are the filter's real ones, and the wizard cues the person") {
   pipeline::SimulatorSourceParams sim;
   sim.motion.seed = 4;

@@ -32,6 +32,10 @@ ViewerSession::ViewerSession(pipeline::PipelineParams params, pipeline::Simulato
       ports_(portNames()) {
   if (recorder_.on_state) params_.on_state = recorder_.on_state;
   if (recorder_.on_status) params_.on_status = recorder_.on_status;
+  // The wizard starts from the arm being tracked (the command line's --side and lengths).
+  calibration::CalibrationProfile start;
+  start.geometry = params_.tracking.geometry;
+  wizard_ = calibration::CalibrationWizard({}, start);
 }
 
 ViewerSession::~ViewerSession() {
