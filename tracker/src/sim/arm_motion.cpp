@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cassert>
-#include <charconv>
 #include <cmath>
 #include <random>
 #include <stdexcept>
 #include <string>
 
+#include "armtracker/sim/range_check.hpp"
 #include "armtracker/conventions.hpp"
 #include "armtracker/math/so3.hpp"
 
@@ -46,19 +46,6 @@ constexpr std::array<SpeedEntry, 3> kSpeedNames = {{
     {Speed::kMedium, "medium", 1.2},
     {Speed::kRapid, "rapid", 0.6},
 }};
-
-std::string formatNumber(double value) {
-  char text[32];
-  const std::to_chars_result written = std::to_chars(text, text + sizeof text, value);
-  return std::string(text, written.ptr);
-}
-
-void checkRange(const char* field, double value, double lo, double hi, const char* unit) {
-  if (std::isfinite(value) && value >= lo && value <= hi) return;
-  throw std::invalid_argument("MotionSpec." + std::string(field) + " = " + formatNumber(value) + " " + unit +
-                              ", expected a finite value in [" + formatNumber(lo) + ", " + formatNumber(hi) +
-                              "] " + unit);
-}
 
 // A via-pose of a motion's cycle, degrees (header: φ, β, γ, θ).
 struct PoseDeg {
@@ -192,13 +179,13 @@ Eigen::Quaterniond shoulderRotation(const JointPose& pose) {
 void MotionSpec::validate() const {
   motionName(motion);
   speedName(speed);
-  checkRange("duration_s", duration_s, 0.0, 1e5, "s");
+  requireFiniteIn("MotionSpec", "duration_s", duration_s, 0.0, 1e5, "s");
   if (duration_s <= 0.0) {
-    throw std::invalid_argument("MotionSpec.duration_s = " + formatNumber(duration_s) +
+    throw std::invalid_argument("MotionSpec.duration_s = " + shortestNumber(duration_s) +
                                 " s, expected a finite value in (0, 1e5] s");
   }
-  checkRange("tpose_s", tpose_s, 0.0, 1e3, "s");
-  checkRange("tpose_elbow_deg", tpose_elbow_deg, 0.0, kElbowMaxRad * kDegPerRad, "deg");
+  requireFiniteIn("MotionSpec", "tpose_s", tpose_s, 0.0, 1e3, "s");
+  requireFiniteIn("MotionSpec", "tpose_elbow_deg", tpose_elbow_deg, 0.0, kElbowMaxRad * kDegPerRad, "deg");
 }
 
 ArmTrajectory::ArmTrajectory(const MotionSpec& spec) {
@@ -251,8 +238,8 @@ ArmTrajectory::ArmTrajectory(std::vector<ViaPose> via_poses) : via_poses_(std::m
     const std::string name = "via_poses[" + std::to_string(i) + "]";
     const auto check = [&name](const char* field, double value, double lo, double hi) {
       if (std::isfinite(value) && value >= lo && value <= hi) return;
-      throw std::invalid_argument("ArmTrajectory: " + name + "." + field + " = " + formatNumber(value) +
-                                  ", expected a finite value in [" + formatNumber(lo) + ", " + formatNumber(hi) + "]");
+      throw std::invalid_argument("ArmTrajectory: " + name + "." + field + " = " + shortestNumber(value) +
+                                  ", expected a finite value in [" + shortestNumber(lo) + ", " + shortestNumber(hi) + "]");
     };
     const double previous_t_s = i == 0 ? -1e9 : via_poses_[i - 1].t_s;
     check("t_s", via.t_s, previous_t_s, 1e9);

@@ -1,29 +1,16 @@
 #include "armtracker/sim/person.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "armtracker/sim/range_check.hpp"
 #include "armtracker/conventions.hpp"
 
 namespace armtracker::sim {
 
 namespace {
-
-std::string formatNumber(double value) {
-  char text[32];
-  const std::to_chars_result written = std::to_chars(text, text + sizeof text, value);
-  return std::string(text, written.ptr);
-}
-
-void checkRange(const char* field, double value, double lo, double hi, const char* unit) {
-  if (std::isfinite(value) && value >= lo && value <= hi) return;
-  throw std::invalid_argument("PersonParams." + std::string(field) + " = " + formatNumber(value) + " " + unit +
-                              ", expected a finite value in [" + formatNumber(lo) + ", " + formatNumber(hi) + "] " +
-                              unit);
-}
 
 JointPose poseDeg(double plane_deg, double elevation_deg, double axial_deg, double elbow_deg) {
   return {plane_deg * kRadPerDeg, elevation_deg * kRadPerDeg, axial_deg * kRadPerDeg, elbow_deg * kRadPerDeg};
@@ -48,15 +35,15 @@ std::string_view personCueName(PersonCue cue) {
 }
 
 void PersonParams::validate() const {
-  checkRange("reaction_s", reaction_s, 0.0, 10.0, "s");
-  checkRange("move_base_s", move_base_s, 0.1, 10.0, "s");
-  checkRange("move_rate_rad_s", move_rate_rad_s, 1e-6, 10.0, "rad/s");
-  checkRange("turn_rate_rad_s", turn_rate_rad_s, 1e-6, 10.0, "rad/s");
-  checkRange("turn_min_s", turn_min_s, 0.2, 20.0, "s");
-  checkRange("turn_hold_s", turn_hold_s, 0.0, 5.0, "s");
-  checkRange("turn_cycles", turn_cycles, 1.0, 100.0, "");
-  checkRange("flexed_elbow_deg", flexed_elbow_deg, 0.0, kElbowMaxRad * kDegPerRad, "deg");
-  checkRange("tpose_elbow_deg", tpose_elbow_deg, 0.0, kElbowMaxRad * kDegPerRad, "deg");
+  requireFiniteIn("PersonParams", "reaction_s", reaction_s, 0.0, 10.0, "s");
+  requireFiniteIn("PersonParams", "move_base_s", move_base_s, 0.1, 10.0, "s");
+  requireFiniteIn("PersonParams", "move_rate_rad_s", move_rate_rad_s, 1e-6, 10.0, "rad/s");
+  requireFiniteIn("PersonParams", "turn_rate_rad_s", turn_rate_rad_s, 1e-6, 10.0, "rad/s");
+  requireFiniteIn("PersonParams", "turn_min_s", turn_min_s, 0.2, 20.0, "s");
+  requireFiniteIn("PersonParams", "turn_hold_s", turn_hold_s, 0.0, 5.0, "s");
+  requireFiniteIn("PersonParams", "turn_cycles", turn_cycles, 1.0, 100.0, "");
+  requireFiniteIn("PersonParams", "flexed_elbow_deg", flexed_elbow_deg, 0.0, kElbowMaxRad * kDegPerRad, "deg");
+  requireFiniteIn("PersonParams", "tpose_elbow_deg", tpose_elbow_deg, 0.0, kElbowMaxRad * kDegPerRad, "deg");
 }
 
 double poseDistance_rad(const JointPose& from, const JointPose& to) {

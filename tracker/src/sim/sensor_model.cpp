@@ -1,37 +1,18 @@
 #include "armtracker/sim/sensor_model.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <random>
 #include <stdexcept>
 #include <string>
 
+#include "armtracker/sim/range_check.hpp"
 #include "armtracker/conventions.hpp"
 #include "armtracker/math/so3.hpp"
 
 namespace armtracker::sim {
 
 namespace {
-
-std::string formatNumber(double value) {
-  char text[32];
-  const std::to_chars_result written = std::to_chars(text, text + sizeof text, value);
-  return std::string(text, written.ptr);
-}
-
-void checkRange(const std::string& field, double value, double lo, double hi, const char* unit) {
-  if (std::isfinite(value) && value >= lo && value <= hi) return;
-  throw std::invalid_argument("SensorModelParams." + field + " = " + formatNumber(value) + " " + unit +
-                              ", expected a finite value in [" + formatNumber(lo) + ", " + formatNumber(hi) +
-                              "] " + unit);
-}
-
-void checkPositive(const std::string& field, double value, double hi, const char* unit) {
-  if (std::isfinite(value) && value > 0.0 && value <= hi) return;
-  throw std::invalid_argument("SensorModelParams." + field + " = " + formatNumber(value) + " " + unit +
-                              ", expected a finite value in (0, " + formatNumber(hi) + "] " + unit);
-}
 
 // One sensor's fixed errors: reading = matrix · truth + bias.
 struct AxisErrors {
@@ -94,51 +75,51 @@ Eigen::Vector3d rotate(const Eigen::Quaterniond& q, const Eigen::Vector3d& v) { 
 }  // namespace
 
 void SensorModelParams::validate() const {
-  checkPositive("rate_hz", rate_hz, 1e4, "Hz");
-  checkRange("mounting_error_deg", mounting_error_deg, 0.0, 45.0, "deg");
-  checkRange("imu_lever_fraction", imu_lever_fraction, 0.0, 1.0, "");
-  checkRange("imu_radial_offset_m", imu_radial_offset_m, 0.0, 0.2, "m");
-  checkRange("imu_contact_angle_deg", imu_contact_angle_deg, 0.0, 45.0, "deg");
-  checkRange("gyro_noise_density_deg_s_rthz", gyro_noise_density_deg_s_rthz, 0.0, 1.0, "deg/s/sqrt(Hz)");
-  checkRange("gyro_bias_random_walk_deg_s_rts", gyro_bias_random_walk_deg_s_rts, 0.0, 1.0, "deg/s/sqrt(s)");
-  checkRange("gyro_turn_on_bias_deg_s", gyro_turn_on_bias_deg_s, 0.0, 50.0, "deg/s");
-  checkRange("gyro_scale_error", gyro_scale_error, 0.0, 0.2, "");
-  checkRange("gyro_misalignment_deg", gyro_misalignment_deg, 0.0, 10.0, "deg");
-  checkRange("gyro_lsb_deg_s", gyro_lsb_deg_s, 0.0, 1.0, "deg/s");
-  checkPositive("gyro_range_deg_s", gyro_range_deg_s, 1e4, "deg/s");
-  checkRange("accel_noise_density_mps2_rthz", accel_noise_density_mps2_rthz, 0.0, 1.0, "m/s^2/sqrt(Hz)");
-  checkRange("accel_bias_random_walk_mps2_rts", accel_bias_random_walk_mps2_rts, 0.0, 1.0, "m/s^2/sqrt(s)");
-  checkRange("accel_turn_on_bias_mps2", accel_turn_on_bias_mps2, 0.0, 5.0, "m/s^2");
-  checkRange("accel_scale_error", accel_scale_error, 0.0, 0.2, "");
-  checkRange("accel_misalignment_deg", accel_misalignment_deg, 0.0, 10.0, "deg");
-  checkRange("accel_lsb_mps2", accel_lsb_mps2, 0.0, 1.0, "m/s^2");
-  checkPositive("accel_range_mps2", accel_range_mps2, 2000.0, "m/s^2");
-  checkPositive("mag_field_ut", mag_field_ut, 100.0, "uT");
-  checkRange("mag_dip_deg", mag_dip_deg, -90.0, 90.0, "deg");
-  checkRange("mag_north_heading_deg", mag_north_heading_deg, -360.0, 360.0, "deg");
-  checkRange("mag_hard_iron_ut", mag_hard_iron_ut, 0.0, 100.0, "uT");
-  checkRange("mag_soft_iron", mag_soft_iron, 0.0, 0.3, "");
-  checkRange("mag_noise_ut", mag_noise_ut, 0.0, 50.0, "uT");
-  checkRange("mag_lsb_ut", mag_lsb_ut, 0.0, 10.0, "uT");
-  checkPositive("mag_range_ut", mag_range_ut, 2000.0, "uT");
+  requireFiniteIn("SensorModelParams", "rate_hz", rate_hz, 0.0, 1e4, "Hz", true);
+  requireFiniteIn("SensorModelParams", "mounting_error_deg", mounting_error_deg, 0.0, 45.0, "deg");
+  requireFiniteIn("SensorModelParams", "imu_lever_fraction", imu_lever_fraction, 0.0, 1.0, "");
+  requireFiniteIn("SensorModelParams", "imu_radial_offset_m", imu_radial_offset_m, 0.0, 0.2, "m");
+  requireFiniteIn("SensorModelParams", "imu_contact_angle_deg", imu_contact_angle_deg, 0.0, 45.0, "deg");
+  requireFiniteIn("SensorModelParams", "gyro_noise_density_deg_s_rthz", gyro_noise_density_deg_s_rthz, 0.0, 1.0, "deg/s/sqrt(Hz)");
+  requireFiniteIn("SensorModelParams", "gyro_bias_random_walk_deg_s_rts", gyro_bias_random_walk_deg_s_rts, 0.0, 1.0, "deg/s/sqrt(s)");
+  requireFiniteIn("SensorModelParams", "gyro_turn_on_bias_deg_s", gyro_turn_on_bias_deg_s, 0.0, 50.0, "deg/s");
+  requireFiniteIn("SensorModelParams", "gyro_scale_error", gyro_scale_error, 0.0, 0.2, "");
+  requireFiniteIn("SensorModelParams", "gyro_misalignment_deg", gyro_misalignment_deg, 0.0, 10.0, "deg");
+  requireFiniteIn("SensorModelParams", "gyro_lsb_deg_s", gyro_lsb_deg_s, 0.0, 1.0, "deg/s");
+  requireFiniteIn("SensorModelParams", "gyro_range_deg_s", gyro_range_deg_s, 0.0, 1e4, "deg/s", true);
+  requireFiniteIn("SensorModelParams", "accel_noise_density_mps2_rthz", accel_noise_density_mps2_rthz, 0.0, 1.0, "m/s^2/sqrt(Hz)");
+  requireFiniteIn("SensorModelParams", "accel_bias_random_walk_mps2_rts", accel_bias_random_walk_mps2_rts, 0.0, 1.0, "m/s^2/sqrt(s)");
+  requireFiniteIn("SensorModelParams", "accel_turn_on_bias_mps2", accel_turn_on_bias_mps2, 0.0, 5.0, "m/s^2");
+  requireFiniteIn("SensorModelParams", "accel_scale_error", accel_scale_error, 0.0, 0.2, "");
+  requireFiniteIn("SensorModelParams", "accel_misalignment_deg", accel_misalignment_deg, 0.0, 10.0, "deg");
+  requireFiniteIn("SensorModelParams", "accel_lsb_mps2", accel_lsb_mps2, 0.0, 1.0, "m/s^2");
+  requireFiniteIn("SensorModelParams", "accel_range_mps2", accel_range_mps2, 0.0, 2000.0, "m/s^2", true);
+  requireFiniteIn("SensorModelParams", "mag_field_ut", mag_field_ut, 0.0, 100.0, "uT", true);
+  requireFiniteIn("SensorModelParams", "mag_dip_deg", mag_dip_deg, -90.0, 90.0, "deg");
+  requireFiniteIn("SensorModelParams", "mag_north_heading_deg", mag_north_heading_deg, -360.0, 360.0, "deg");
+  requireFiniteIn("SensorModelParams", "mag_hard_iron_ut", mag_hard_iron_ut, 0.0, 100.0, "uT");
+  requireFiniteIn("SensorModelParams", "mag_soft_iron", mag_soft_iron, 0.0, 0.3, "");
+  requireFiniteIn("SensorModelParams", "mag_noise_ut", mag_noise_ut, 0.0, 50.0, "uT");
+  requireFiniteIn("SensorModelParams", "mag_lsb_ut", mag_lsb_ut, 0.0, 10.0, "uT");
+  requireFiniteIn("SensorModelParams", "mag_range_ut", mag_range_ut, 0.0, 2000.0, "uT", true);
   for (std::size_t i = 0; i < mag_disturbances.size(); ++i) {
     const MagDisturbance& d = mag_disturbances[i];
     const std::string name = "mag_disturbances[" + std::to_string(i) + "]";
-    checkRange(name + ".start_s", d.start_s, -1e9, 1e9, "s");
-    checkRange(name + ".duration_s", d.duration_s, 0.0, 1e9, "s");
-    for (int k = 0; k < 3; ++k) checkRange(name + ".field_G_ut", d.field_G_ut(k), -1e4, 1e4, "uT");
+    requireFiniteIn("SensorModelParams", name + ".start_s", d.start_s, -1e9, 1e9, "s");
+    requireFiniteIn("SensorModelParams", name + ".duration_s", d.duration_s, 0.0, 1e9, "s");
+    for (int k = 0; k < 3; ++k) requireFiniteIn("SensorModelParams", name + ".field_G_ut", d.field_G_ut(k), -1e4, 1e4, "uT");
   }
-  checkPositive("pot_max_counts", pot_max_counts, 65535.0, "counts");
-  checkRange("pot_offset_counts", pot_offset_counts, 0.0, pot_max_counts, "counts");
-  checkRange("pot_gain_counts_per_rad", pot_gain_counts_per_rad, -2000.0, 2000.0, "counts/rad");
+  requireFiniteIn("SensorModelParams", "pot_max_counts", pot_max_counts, 0.0, 65535.0, "counts", true);
+  requireFiniteIn("SensorModelParams", "pot_offset_counts", pot_offset_counts, 0.0, pot_max_counts, "counts");
+  requireFiniteIn("SensorModelParams", "pot_gain_counts_per_rad", pot_gain_counts_per_rad, -2000.0, 2000.0, "counts/rad");
   if (pot_gain_counts_per_rad == 0.0) {
     throw std::invalid_argument("SensorModelParams.pot_gain_counts_per_rad = 0 counts/rad, expected a non-zero "
                                 "value in [-2000, 2000] counts/rad");
   }
-  checkRange("pot_nonlinearity_counts", pot_nonlinearity_counts, -200.0, 200.0, "counts");
-  checkRange("pot_noise_counts", pot_noise_counts, 0.0, 100.0, "counts");
-  checkRange("pot_axis_tilt_deg", pot_axis_tilt_deg, 0.0, 30.0, "deg");
-  checkRange("pot_tilt_azimuth_deg", pot_tilt_azimuth_deg, -360.0, 360.0, "deg");
+  requireFiniteIn("SensorModelParams", "pot_nonlinearity_counts", pot_nonlinearity_counts, -200.0, 200.0, "counts");
+  requireFiniteIn("SensorModelParams", "pot_noise_counts", pot_noise_counts, 0.0, 100.0, "counts");
+  requireFiniteIn("SensorModelParams", "pot_axis_tilt_deg", pot_axis_tilt_deg, 0.0, 30.0, "deg");
+  requireFiniteIn("SensorModelParams", "pot_tilt_azimuth_deg", pot_tilt_azimuth_deg, -360.0, 360.0, "deg");
 }
 
 SensorModelParams SensorModelParams::ideal() {
@@ -341,7 +322,7 @@ std::vector<SimSample> simulate(const ArmTrajectory& trajectory, const SensorMod
                                 const ArmGeometry& geometry, double duration_s, unsigned seed) {
   SensorSimulator sensors(params, geometry, seed);
   if (!std::isfinite(duration_s) || duration_s < 0.0) {
-    throw std::invalid_argument("simulate: duration_s = " + formatNumber(duration_s) +
+    throw std::invalid_argument("simulate: duration_s = " + shortestNumber(duration_s) +
                                 " s, expected a finite value ≥ 0 s");
   }
   const double dt_s = 1.0 / params.rate_hz;
