@@ -58,27 +58,34 @@ std::optional<std::string> missingWindowTools() {
 
 RealWindow::RealWindow(const fs::path& dir, const std::string& view_args, int width, int height)
     : dir_(dir), width_(width), height_(height) {
-  // Xvfb picks a free display and writes its number to the pipe (-displayfd).
-  int fds[2];
-  if (::pipe(fds) != 0) throw std::runtime_error("real window: pipe failed");
-  xvfb_ = ::fork();
-  if (xvfb_ == 0) {
+  // Xvfb picks a free display and writes its number to the pipe (-displayfd). Two servers
+  // starting at once can pick the same number and one then exits: that one is started again.
+  for (int attempt = 0; attempt < 5 && display_.empty(); ++attempt) {
+    int fds[2];
+    if (::pipe(fds) != 0) throw std::runtime_error("real window: pipe failed");
+    xvfb_ = ::fork();
+    if (xvfb_ == 0) {
+      ::close(fds[0]);
+      ::dup2(fds[1], 3);
+      const std::string screen = std::to_string(width) + "x" + std::to_string(height) + "x24";
+      ::execlp("Xvfb", "Xvfb", "-displayfd", "3", "-screen", "0", screen.c_str(), "-nolisten", "tcp", nullptr);
+      ::_exit(127);
+    }
+    ::close(fds[1]);
+    char number[16] = {};
+    const ssize_t n = ::read(fds[0], number, sizeof number - 1);
     ::close(fds[0]);
-    ::dup2(fds[1], 3);
-    const std::string screen = std::to_string(width) + "x" + std::to_string(height) + "x24";
-    ::execlp("Xvfb", "Xvfb", "-displayfd", "3", "-screen", "0", screen.c_str(), "-nolisten", "tcp", nullptr);
-    ::_exit(127);
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    std::optional<int> xvfb_status;
+    if (n <= 0 || exited(xvfb_, xvfb_status)) {
+      stop(xvfb_);
+      xvfb_ = -1;
+      continue;
+    }
+    display_ = ":";  // appended: GCC 12's -Wrestrict misfires on ":" + std::string
+    display_ += std::to_string(std::atoi(number));
   }
-  ::close(fds[1]);
-  char number[16] = {};
-  const ssize_t n = ::read(fds[0], number, sizeof number - 1);
-  ::close(fds[0]);
-  if (n <= 0) {
-    stop(xvfb_);
-    throw std::runtime_error("real window: Xvfb did not start");
-  }
-  display_ = ":";  // appended: GCC 12's -Wrestrict misfires on ":" + std::string
-  display_ += std::to_string(std::atoi(number));
+  if (display_.empty()) throw std::runtime_error("real window: Xvfb did not start (5 tries)");
 
   const fs::path log_file = dir_ / "view.log";
   const fs::path probe_file = dir_ / "probe.json";
@@ -170,8 +177,16 @@ void RealWindow::xdotool(const std::string& arguments) const {
   if (std::system(command.c_str()) != 0) throw std::runtime_error("real window: failed: xdotool " + arguments);
 }
 
+void RealWindow::movePointer(double x, double y) {
+  const std::array<long, 2> to = {std::lround(x), std::lround(y)};
+  // --sync waits for the pointer to move, which it never does when it is there already.
+  if (pointer_ == to) return;
+  xdotool("mousemove --sync " + std::to_string(to[0]) + " " + std::to_string(to[1]));
+  pointer_ = to;
+}
+
 void RealWindow::moveTo(double x, double y) {
-  xdotool("mousemove --sync " + std::to_string(std::lround(x)) + " " + std::to_string(std::lround(y)));
+  movePointer(x, y);
   waitFrames(2);  // ImGui sees the pointer over the widget before the button goes down
 }
 
@@ -184,7 +199,7 @@ void RealWindow::clickAt(double x, double y) {
 std::array<double, 4> RealWindow::reveal(const std::string& name) {
   auto r = item(name);
   for (int step = 0; step < 60 && (r[1] < 0.0 || r[3] > height_); ++step) {
-    xdotool("mousemove --sync " + std::to_string(std::lround(0.5 * (r[0] + r[2]))) + " " + std::to_string(height_ / 2));
+    movePointer(0.5 * (r[0] + r[2]), height_ / 2.0);
     xdotool(std::string("click ") + (r[3] > height_ ? "5" : "4"));  // wheel down / up
     waitFrames(2);
     r = item(name);
@@ -203,8 +218,7 @@ void RealWindow::drag(double x0, double y0, double x1, double y1) {
   waitFrames(2);
   for (int k = 1; k <= 4; ++k) {
     const double s = k / 4.0;
-    xdotool("mousemove --sync " + std::to_string(std::lround(x0 + s * (x1 - x0))) + " " +
-            std::to_string(std::lround(y0 + s * (y1 - y0))));
+    movePointer(x0 + s * (x1 - x0), y0 + s * (y1 - y0));
     waitFrames(1);
   }
   waitFrames(2);

@@ -78,11 +78,13 @@ class RealWindow {
 
  private:
   void xdotool(const std::string& arguments) const;
+  void movePointer(double x, double y);
   std::filesystem::path dir_;
   std::string display_;
   int width_ = 0, height_ = 0;
   pid_t xvfb_ = -1, viewer_ = -1;
   std::optional<int> exit_status_;
+  std::optional<std::array<long, 2>> pointer_;  // where movePointer left it
 };
 
 }  // namespace armtracker::test

@@ -97,6 +97,7 @@ void drawNoisePanel(const FilterView& view, FilterEdits& edits, NoisePanelState&
   static constexpr const char* kPlots[] = {"NIS", "raw gyro (rad/s)", "raw accel (m/s^2)", "raw mag (uT)",
                                            "heading innovation (rad)", "error vs truth"};
   probedCombo("plot", &state.plot, kPlots, IM_ARRAYSIZE(kPlots));
+  probe::text("tuning.plot", kPlots[std::clamp(state.plot, 0, static_cast<int>(IM_ARRAYSIZE(kPlots)) - 1)]);
   switch (state.plot) {
     case 0:
       ImGui::TextWrapped("%s", "accel NIS (log10, 1e-4..1e3), chi2(2) 95% band, dof");
