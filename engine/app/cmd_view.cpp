@@ -32,13 +32,14 @@ int runView(const std::vector<std::string>& words) {
   value_options.insert(value_options.end(), kViewValueOptions.begin(), kViewValueOptions.end());
   value_options.insert(value_options.end(), {"--device", "--replay", "--speed", "--motion", "--motion-speed", "--seed",
                                              "--seconds", "--frames", "--out", "--udp", "--vmc", "--vmc-mode", "--vmc-rate",
-                                             "--record", "--exercise", "--report"});
+                                             "--record", "--exercise", "--report", "--impairment"});
   value_options.insert(value_options.end(), kDeviceOptions.begin(), kDeviceOptions.end());
   value_options.insert(value_options.end(), kExerciseOptions.begin(), kExerciseOptions.end());
   std::vector<std::string> flag_options = kViewFlagOptions;
   flag_options.push_back("--headless");
   flag_options.push_back("--no-panels");
   flag_options.push_back("--no-udp");
+  flag_options.push_back("--simulate-patient");
   const Args args(words, value_options, flag_options);
   if (args.helpRequested()) {
     printUsage("view", SharedOptions::kTracking);
@@ -123,10 +124,32 @@ int runView(const std::vector<std::string>& words) {
     throw UsageError("--vmc-mode and --vmc-rate go with --vmc HOST:PORT");
   }
   if (const auto name = args.value("--exercise")) {
-    outputs_params.exercise = std::make_shared<exercise::SharedExerciseSession>(exerciseConfigFromArgs(args, *name, params.geometry));
+    const exercise::ExerciseConfig config = exerciseConfigFromArgs(args, *name, params.geometry);
+    outputs_params.exercise = std::make_shared<exercise::SharedExerciseSession>(config);
     run.exercise = outputs_params.exercise;
-  } else if (args.has("--report") || args.has("--level") || args.has("--movement") || args.has("--shape")) {
-    throw UsageError("--report, --level, --movement and --shape go with --exercise NAME");
+    if (args.has("--simulate-patient")) {
+      // The simulator's free motion becomes a patient doing this exercise, paced by the same
+      // scorer's logic on its own arm (sim/patient.hpp).
+      if (args.has("--device") || args.has("--replay") || args.has("--motion")) {
+        throw UsageError("--simulate-patient is the simulator's motion: not with --device, --replay or --motion");
+      }
+      sim.patient.impairment = args.number("--impairment", 0.0);
+      if (!(sim.patient.impairment >= 0.0 && sim.patient.impairment <= 1.0)) {
+        throw UsageError("--impairment: expected a number in [0, 1] (0 = unimpaired)");
+      }
+      sim.patient.seed = config.seed;
+      sim.patient.session_start_s = params.tpose_alignment_s;
+      sim.patient_exercise = config;
+      asUsage([&] {
+        sim.validate();
+        return 0;
+      });
+    } else if (args.has("--impairment")) {
+      throw UsageError("--impairment goes with --simulate-patient");
+    }
+  } else if (args.has("--report") || args.has("--level") || args.has("--movement") || args.has("--shape") ||
+             args.has("--simulate-patient") || args.has("--impairment")) {
+    throw UsageError("--report, --level, --movement, --shape, --simulate-patient and --impairment go with --exercise NAME");
   }
   LiveOutputs outputs(outputs_params);
   // The session starts on the source the options name; the device panel can switch it.

@@ -42,6 +42,8 @@ const std::vector<Command>& commands() {
       {"simulate", "write a simulated arm-motion recording with its truth",
        "usage: armtracker simulate --motion NAME [--speed slow|medium|rapid] [--seconds S] [--seed N]\n"
        "                           --out REC.csv [--upper-arm M] [--forearm M] [--sensor-params FILE]\n"
+       "       armtracker simulate --exercise reach|rom|path [--level 1|2|3] [--seed N] [--impairment F]\n"
+       "                           [--movement M] [--shape S] [--seconds S] --out REC.csv [...]\n"
        "\n"
        "Simulates a right arm (a UM7-class IMU on the upper arm at 100 Hz and the elbow\n"
        "potentiometer's ADC counts) through a motion that starts with a still T-pose, and writes\n"
@@ -50,6 +52,13 @@ const std::vector<Command>& commands() {
        "30 s, seed 1, upper arm 0.30 m, forearm 0.25 m. --sensor-params overrides the sensor model\n"
        "('name = value' lines naming SensorModelParams fields; mag_disturbance = START DURATION X Y Z\n"
        "adds an episode).\n"
+       "With --exercise a simulated patient does the exercise (docs/exercises.md): reach touches the\n"
+       "targets that `exercise reach --seed N --level N` places (the same seed and level), paced by that\n"
+       "scorer's logic on its own arm (reaction time, minimum-jerk reaches, some overshoot and\n"
+       "correction, holding inside each target); rom sweeps --movement toward its normal range; path\n"
+       "traces --shape. --impairment F (0..1, default 0) shrinks the joint ranges, slows the moves and\n"
+       "adds a tremor. --seconds (rom, path; default 40) sets the length; reach ends 1 s after its last\n"
+       "target.\n"
        "\n",
        runSimulate},
       {"track", "track the whole arm (filter + elbow angle + eqs. 5-8) over a recording",
@@ -87,8 +96,8 @@ const std::vector<Command>& commands() {
        "                       [--size WxH] [--model FILE.glb|.gltf] [--rig FILE] [--camera front|side|top|three-quarter]\n"
        "                       [--no-trails] [--no-gizmo] [--no-panels] [--record FILE.csv] [--udp HOST:PORT | --no-udp]\n"
        "                       [--vmc HOST:PORT [--vmc-mode non-normalised|normalised] [--vmc-rate HZ]]\n"
-       "                       [--exercise reach|rom|path [--level N] [--movement M] [--shape S] [--report DIR]]\n"
-       "                       [track's options]\n"
+       "                       [--exercise reach|rom|path [--level N] [--movement M] [--shape S] [--report DIR]\n"
+       "                        [--simulate-patient [--impairment F]]] [track's options]\n"
        "\n"
        "Runs the tracker's pipeline (filter + elbow angle + eqs. 5-8 on a worker thread) and draws the\n"
        "tracked arm on a skinned human (default assets/models/human.glb) with the elbow and wrist trails.\n"
@@ -107,7 +116,8 @@ const std::vector<Command>& commands() {
        "rotated bones), at most --vmc-rate bundles per second (default 60; at or above the 100 Hz\n"
        "samples: every sample), with the tracking state in /VMC/Ext/OK (docs/vmc.md). --exercise runs\n"
        "a rehabilitation exercise live (targets and path drawn) and --report writes its report at\n"
-       "the end. With no display (or --headless) the run is rendered with EGL for --seconds (default\n"
+       "the end; with --simulate-patient the simulator's motion is a patient doing it (as `simulate\n"
+       "--exercise`, --impairment F from 0 to 1). With no display (or --headless) the run is rendered with EGL for --seconds (default\n"
        "15) and --frames frames (default 12) go on a PNG contact sheet (--out, default\n"
        "armtracker-view.png). Prints frame time, the newest sample's age when its frame is submitted,\n"
        "and the link statistics.\n"

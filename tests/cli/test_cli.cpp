@@ -162,6 +162,35 @@ TEST_CASE("cli: simulate writes a recording with one row per sample and its trut
   CHECK(bad.output.find("hand_to_mouth") != std::string::npos);  // lists the valid names
 }
 
+TEST_CASE("cli: simulate --exercise reach records a patient whom exercise reach scores, and bad options exit 2") {
+  TempDir dir;
+  const fs::path out = dir / "patient.csv";
+  const Result r = run("simulate --exercise reach --level 2 --seed 3 --out " + out.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const Result scored = run("exercise reach --replay " + out.string() + " --level 2 --seed 3 --report " + (dir / "report").string());
+  INFO(scored.output);
+  REQUIRE(scored.status == 0);
+  int touched = 0;
+  for (std::size_t at = scored.output.find(": touched"); at != std::string::npos; at = scored.output.find(": touched", at + 1)) {
+    ++touched;
+  }
+  CHECK(touched >= 7);  // of 8: the patient aims at the scorer's own targets (measured 8)
+  struct Bad {
+    const char* options;
+    const char* named;
+  };
+  for (const Bad& bad : {Bad{"--exercise reach --impairment 1.5", "--impairment"}, Bad{"--exercise reach --seconds 10", "--seconds"},
+                         Bad{"--motion reach_forward --impairment 0.5", "--impairment"},
+                         Bad{"--exercise reach --motion reach_forward", "--motion"}, Bad{"--exercise jump", "exercise 'jump'"},
+                         Bad{"--exercise reach --level 4", "--level"}, Bad{"--exercise reach --shape circle", "--shape"}}) {
+    const Result failed = run(std::string("simulate ") + bad.options + " --out " + out.string());
+    INFO(bad.options << ": " << failed.output);
+    CHECK(failed.status == 2);
+    CHECK(failed.output.find(bad.named) != std::string::npos);
+  }
+}
+
 TEST_CASE("cli: simulate, then track and evaluate the recording") {
   TempDir dir;
   const fs::path rec = dir / "rec.csv";

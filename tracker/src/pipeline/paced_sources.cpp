@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "armtracker/pipeline/sample_source.hpp"
+#include "armtracker/sim/range_check.hpp"
 
 namespace armtracker::pipeline {
 
@@ -55,6 +56,10 @@ void Pacer::setSpeed(double speed) {
 
 void SimulatorSourceParams::validate() const {
   motion.validate();
+  if (patient_exercise) {
+    patient_exercise->validate();
+    patient.validate();
+  }
   sensors.validate();
   geometry.validate();
   person.validate();
@@ -86,14 +91,25 @@ void SimulatorSource::startLoop(std::uint64_t k_start, std::vector<sim::ViaPose>
   if (params_.seconds > 0.0) spec.duration_s = params_.seconds;
   const double t0_s = timeOf(k_start);
   std::vector<sim::ViaPose> via = std::move(lead_in);
-  const sim::ArmTrajectory motion(spec);
+  const auto [motion, duration_s] = [&]() -> sim::PatientMotion {
+    if (!params_.patient_exercise) return {sim::ArmTrajectory(spec), spec.duration_s};
+    sim::PatientParams patient = params_.patient;
+    patient.seed += loop_;
+    patient.tpose_s = spec.tpose_s;
+    patient.sample_rate_hz = params_.sensors.rate_hz;
+    if (params_.seconds > 0.0) patient.duration_s = params_.seconds;
+    return sim::patientMotion(*params_.patient_exercise, patient);
+  }();
   for (sim::ViaPose pose : motion.viaPoses()) {
     pose.t_s += t0_s;
     via.push_back(pose);
   }
   trajectory_ = sim::ArmTrajectory(std::move(via));
+  sim::Tremor tremor = motion.tremor();  // a patient's; none for a MotionSpec
+  tremor.start_s += t0_s;
+  trajectory_.setTremor(tremor);
   loop_first_k_ = k_start;
-  loop_samples_ = static_cast<std::uint64_t>(std::floor(spec.duration_s * params_.sensors.rate_hz + 1e-9)) + 1;
+  loop_samples_ = static_cast<std::uint64_t>(std::floor(duration_s * params_.sensors.rate_hz + 1e-9)) + 1;
 }
 
 void SimulatorSource::followCue(double t_s) {
@@ -152,6 +168,11 @@ SourceResult SimulatorSource::next(RawSample& out, std::chrono::milliseconds tim
 }
 
 std::string SimulatorSource::describe() const {
+  if (params_.patient_exercise) {
+    return std::string("simulator patient ") + exercise::exerciseKindName(params_.patient_exercise->kind) + " level " +
+           std::to_string(params_.patient_exercise->level) + " impairment " + sim::shortestNumber(params_.patient.impairment) +
+           " seed " + std::to_string(params_.patient.seed);
+  }
   return "simulator " + std::string(sim::motionName(params_.motion.motion)) + " " +
          std::string(sim::speedName(params_.motion.speed)) + " seed " + std::to_string(params_.motion.seed);
 }

@@ -256,9 +256,29 @@ void ArmTrajectory::setCoordsFromPoses() {
   via_coords_.reserve(via_poses_.size());
   for (const ViaPose& via : via_poses_) {
     const JointPose& pose = via.pose;
-    via_coords_.push_back({pose.elevation_rad * std::cos(pose.plane_rad), pose.elevation_rad * std::sin(pose.plane_rad),
-                           pose.axial_rad, pose.elbow_rad});
+    via_coords_.emplace_back(pose.elevation_rad * std::cos(pose.plane_rad), pose.elevation_rad * std::sin(pose.plane_rad),
+                             pose.axial_rad, pose.elbow_rad);
   }
+  via_rates_.assign(via_poses_.size(), Coords::Zero());
+  for (std::size_t i = 1; i + 1 < via_poses_.size(); ++i) {
+    const double span_s = via_poses_[i + 1].t_s - via_poses_[i - 1].t_s;
+    if (via_poses_[i].pass_through && span_s > 0.0) via_rates_[i] = (via_coords_[i + 1] - via_coords_[i - 1]) / span_s;
+  }
+}
+
+void Tremor::validate() const {
+  requireFiniteIn("Tremor", "swing_amplitude_rad", swing_amplitude_rad, 0.0, 0.3, "rad");
+  requireFiniteIn("Tremor", "elbow_amplitude_rad", elbow_amplitude_rad, 0.0, 0.3, "rad");
+  requireFiniteIn("Tremor", "frequency_hz", frequency_hz, 0.0, 20.0, "Hz", /*open_low=*/true);
+  requireFiniteIn("Tremor", "start_s", start_s, -1e9, 1e9, "s");
+  requireFiniteIn("Tremor", "ramp_s", ramp_s, 0.0, 100.0, "s");
+  for (const double phase : phase_rad) requireFiniteIn("Tremor", "phase_rad", phase, -1e3, 1e3, "rad");
+}
+
+void ArmTrajectory::setTremor(const Tremor& tremor) {
+  assert(!uniform_);
+  tremor.validate();
+  tremor_ = tremor;
 }
 
 ArmTrajectory ArmTrajectory::uniformRotation(const Eigen::Vector3d& rate_G_rad_s, double elbow_rad) {
@@ -270,29 +290,46 @@ ArmTrajectory ArmTrajectory::uniformRotation(const Eigen::Vector3d& rate_G_rad_s
 }
 
 ArmTrajectory::Coords ArmTrajectory::coordsAt(double t_s) const {
-  if (!(t_s > via_poses_.front().t_s)) return via_coords_.front();
-  if (t_s >= via_poses_.back().t_s) return via_coords_.back();
-  // First via-pose strictly after t; the segment is [next − 1, next].
-  const auto next = std::upper_bound(via_poses_.begin(), via_poses_.end(), t_s,
-                                     [](double t, const ViaPose& via) { return t < via.t_s; });
-  const std::size_t i = static_cast<std::size_t>(next - via_poses_.begin());
-  const double t0 = via_poses_[i - 1].t_s;
-  const double t1 = via_poses_[i].t_s;
-  const double m = minimumJerk(std::clamp((t_s - t0) / (t1 - t0), 0.0, 1.0));
-  const Coords& a = via_coords_[i - 1];
-  const Coords& b = via_coords_[i];
-  return {a.swing_x_rad + (b.swing_x_rad - a.swing_x_rad) * m, a.swing_y_rad + (b.swing_y_rad - a.swing_y_rad) * m,
-          a.axial_rad + (b.axial_rad - a.axial_rad) * m, a.elbow_rad + (b.elbow_rad - a.elbow_rad) * m};
+  Coords planned;
+  if (!(t_s > via_poses_.front().t_s)) {
+    planned = via_coords_.front();
+  } else if (t_s >= via_poses_.back().t_s) {
+    planned = via_coords_.back();
+  } else {
+    // First via-pose strictly after t; the segment is [next − 1, next].
+    const auto next = std::upper_bound(via_poses_.begin(), via_poses_.end(), t_s,
+                                       [](double t, const ViaPose& via) { return t < via.t_s; });
+    const std::size_t i = static_cast<std::size_t>(next - via_poses_.begin());
+    const double t0 = via_poses_[i - 1].t_s;
+    const double duration_s = via_poses_[i].t_s - t0;
+    const double s = std::clamp((t_s - t0) / duration_s, 0.0, 1.0);
+    // Quintic Hermite with zero end accelerations (header); h3 is the minimum-jerk profile.
+    const double s3 = s * s * s;
+    const double h3 = minimumJerk(s);
+    const double h1 = s + s3 * (-6.0 + s * (8.0 - 3.0 * s));
+    const double h2 = s3 * (-4.0 + s * (7.0 - 3.0 * s));
+    planned = via_coords_[i - 1] + (via_coords_[i] - via_coords_[i - 1]) * h3 +
+              duration_s * (via_rates_[i - 1] * h1 + via_rates_[i] * h2);
+  }
+  const double since_s = t_s - tremor_.start_s;
+  if (since_s <= 0.0 || (tremor_.swing_amplitude_rad == 0.0 && tremor_.elbow_amplitude_rad == 0.0)) return planned;
+  const double ramp = tremor_.ramp_s > 0.0 ? minimumJerk(std::min(1.0, since_s / tremor_.ramp_s)) : 1.0;
+  const double wt = 2.0 * kPi * tremor_.frequency_hz * since_s;
+  for (int c = 0; c < 4; ++c) {
+    const double amplitude_rad = c == 3 ? tremor_.elbow_amplitude_rad : tremor_.swing_amplitude_rad;
+    planned[c] += ramp * amplitude_rad * std::sin(wt + tremor_.phase_rad[static_cast<std::size_t>(c)]);
+  }
+  return planned;
 }
 
 JointPose ArmTrajectory::poseAt(double t_s) const {
   assert(!uniform_);
   const Coords coords = coordsAt(t_s);
   JointPose pose;
-  pose.elevation_rad = std::clamp(std::hypot(coords.swing_x_rad, coords.swing_y_rad), 0.0, kElevationMaxRad);
-  pose.plane_rad = pose.elevation_rad > 0.0 ? std::atan2(coords.swing_y_rad, coords.swing_x_rad) : 0.0;
-  pose.axial_rad = std::clamp(coords.axial_rad, -kAxialMaxRad, kAxialMaxRad);
-  pose.elbow_rad = std::clamp(coords.elbow_rad, kElbowMinRad, kElbowMaxRad);
+  pose.elevation_rad = std::clamp(std::hypot(coords[0], coords[1]), 0.0, kElevationMaxRad);
+  pose.plane_rad = pose.elevation_rad > 0.0 ? std::atan2(coords[1], coords[0]) : 0.0;
+  pose.axial_rad = std::clamp(coords[2], -kAxialMaxRad, kAxialMaxRad);
+  pose.elbow_rad = std::clamp(coords[3], kElbowMinRad, kElbowMaxRad);
   return pose;
 }
 
@@ -301,23 +338,22 @@ double ArmTrajectory::nextRestTime_s(double t_s) const {
   if (!(t_s > via_poses_.front().t_s) || t_s >= via_poses_.back().t_s) return t_s;
   const auto next = std::upper_bound(via_poses_.begin(), via_poses_.end(), t_s,
                                      [](double t, const ViaPose& via) { return t < via.t_s; });
-  const std::size_t i = static_cast<std::size_t>(next - via_poses_.begin());
-  const Coords& a = via_coords_[i - 1];
-  const Coords& b = via_coords_[i];
-  const bool hold = a.swing_x_rad == b.swing_x_rad && a.swing_y_rad == b.swing_y_rad && a.axial_rad == b.axial_rad &&
-                    a.elbow_rad == b.elbow_rad;
-  return hold ? t_s : via_poses_[i].t_s;
+  std::size_t i = static_cast<std::size_t>(next - via_poses_.begin());
+  const bool hold = via_coords_[i - 1] == via_coords_[i] && via_rates_[i - 1].isZero(0.0) && via_rates_[i].isZero(0.0);
+  if (hold) return t_s;
+  while (i + 1 < via_poses_.size() && !via_rates_[i].isZero(0.0)) ++i;
+  return via_poses_[i].t_s;
 }
 
 Eigen::Quaterniond ArmTrajectory::q_G_from_upperarm(double t_s) const {
   if (uniform_) return so3::exp(uniform_rate_G_rad_s_ * t_s);
   const Coords coords = coordsAt(t_s);
-  return rotationFromCoords(coords.swing_x_rad, coords.swing_y_rad, coords.axial_rad);
+  return rotationFromCoords(coords[0], coords[1], coords[2]);
 }
 
 double ArmTrajectory::elbow_rad(double t_s) const {
   if (uniform_) return uniform_elbow_rad_;
-  return coordsAt(t_s).elbow_rad;
+  return std::clamp(coordsAt(t_s)[3], kElbowMinRad, kElbowMaxRad);
 }
 
 Eigen::Vector3d ArmTrajectory::angularVelocity_upperarm_rad_s(double t_s) const {

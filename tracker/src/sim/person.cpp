@@ -16,10 +16,6 @@ JointPose poseDeg(double plane_deg, double elevation_deg, double axial_deg, doub
   return {plane_deg * kRadPerDeg, elevation_deg * kRadPerDeg, axial_deg * kRadPerDeg, elbow_deg * kRadPerDeg};
 }
 
-// The arm relaxed in front of the body, where a person straightens and bends the elbow.
-constexpr double kRelaxedPlaneDeg = 60.0;
-constexpr double kRelaxedElevationDeg = 15.0;
-
 }  // namespace
 
 std::string_view personCueName(PersonCue cue) {

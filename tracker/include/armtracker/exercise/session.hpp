@@ -102,6 +102,10 @@ class ExerciseSession {
   // them per frame; all 0 before the first sample).
   std::vector<RomGauge> gauges() const;
   const ExerciseConfig& config() const { return config_; }
+  // The reach and path exercises inside (empty for the other kinds): the targets and their
+  // state, the path; what a simulated patient paces itself by (sim/patient.hpp).
+  const std::optional<ReachExercise>& reach() const { return reach_; }
+  const std::optional<PathExercise>& path() const { return path_; }
 
  private:
   ExerciseConfig config_;

@@ -25,6 +25,7 @@
 #include "armtracker/pipeline/arm_state.hpp"
 #include "armtracker/sensors/imu_sample.hpp"
 #include "armtracker/sim/arm_motion.hpp"
+#include "armtracker/sim/patient.hpp"
 #include "armtracker/sim/person.hpp"
 #include "armtracker/sim/sensor_model.hpp"
 
@@ -96,6 +97,12 @@ struct SimulatorSourceParams {
   sim::SensorModelParams sensors{};
   ArmGeometry geometry{};
   sim::PersonParams person{};               // how the simulated person follows cues
+  // When set, the free motion is a simulated patient doing this exercise (sim/patient.hpp)
+  // instead of `motion`: each loop the patient with the next seed (patient.seed + loop), its
+  // T-pose motion.tpose_s long, its length (rom, path) `seconds` when that is set. The
+  // exercise's own seed (the reach targets) stays.
+  std::optional<exercise::ExerciseConfig> patient_exercise;
+  sim::PatientParams patient{};
   // Stop after this many seconds of source time; 0 = loop forever (each loop of the free
   // motion plays it with the next seed, starting with its T-pose, and restarts the tracking;
   // the person wears one sensor instance throughout).

@@ -34,6 +34,17 @@
 // Hogan 1985): zero velocity and acceleration at every via-pose, as in human point-to-point
 // reaching. Every motion starts with a still T-pose for tpose_s, then cycles through its
 // via-poses (with short holds) until duration_s, then holds the last pose.
+//
+// A via-pose marked pass_through is not a stop: the arm goes through it at the chord slope
+// (c[i+1] − c[i−1]) / (t[i+1] − t[i−1]) of its neighbours (Catmull–Rom) with zero
+// acceleration, and each segment is the quintic Hermite curve with those end velocities and
+// zero end accelerations, which is the minimum-jerk profile above when both ends are at rest
+// (and a straight line at constant speed when the via-poses are). A traced path is a chain of
+// them (sim/patient.hpp). The first and the last via-pose are always at rest.
+//
+// Tremor (optional, setTremor): a sinusoid added to every joint coordinate from its start
+// time, its amplitude rising over ramp_s by the minimum-jerk profile, so the T-pose before it
+// stays still and the truth stays smooth.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
@@ -101,10 +112,27 @@ struct JointPose {
 // q_G_from_upperarm of a pose (header comment); unit.
 Eigen::Quaterniond shoulderRotation(const JointPose& pose);
 
-// A via-pose reached (at rest) at time t_s.
+// A via-pose reached at time t_s: at rest, or passed through (header comment).
 struct ViaPose {
   double t_s = 0.0;
   JointPose pose;
+  bool pass_through = false;
+};
+
+// An involuntary oscillation on top of the motion (a simulated patient's tremor): from
+// start_s on, coordinate c (σx, σy, γ, θ) gets r(t)·a_c·sin(2π·frequency_hz·(t − start_s) +
+// phase_rad[c]), a_c = swing_amplitude_rad for σx, σy and γ and elbow_amplitude_rad for θ,
+// r rising from 0 to 1 over ramp_s (minimum-jerk). Physiological and pathological tremors are
+// 3–12 Hz (Deuschl et al. 1998, "Consensus statement on tremor").
+struct Tremor {
+  double swing_amplitude_rad = 0.0;  // [0, 0.3] rad; 0 = none
+  double elbow_amplitude_rad = 0.0;  // [0, 0.3] rad
+  double frequency_hz = 5.0;         // (0, 20] Hz
+  double start_s = 0.0;              // any finite time, s
+  double ramp_s = 1.0;               // [0, 100] s
+  std::array<double, 4> phase_rad{};  // any finite angles, rad
+  // Throws std::invalid_argument naming the field, its value and the valid range.
+  void validate() const;
 };
 
 struct MotionSpec {
@@ -149,12 +177,18 @@ class ArmTrajectory {
   Eigen::Vector3d angularVelocity_upperarm_rad_s(double t_s) const;
 
   // The pose at t in joint coordinates (the plane of elevation is atan2 of the swing, 0 for the
-  // hanging arm). Not for uniformRotation (asserted).
+  // hanging arm), tremor included, clamped to the joint limits. Not for uniformRotation
+  // (asserted).
   JointPose poseAt(double t_s) const;
-  // The earliest time ≥ t_s at which the arm is at rest: t_s itself inside a hold (two equal
-  // via-poses) or outside the via-poses' span, else the end of the moving segment (every
-  // via-pose is reached at rest). Not for uniformRotation (asserted).
+  // The earliest time ≥ t_s at which the planned motion is at rest (a tremor never stops):
+  // t_s itself inside a hold (two equal via-poses at rest) or outside the via-poses' span,
+  // else the next via-pose that is not passed through. Not for uniformRotation (asserted).
   double nextRestTime_s(double t_s) const;
+
+  // Adds a tremor to the motion (validated; std::invalid_argument). Not for uniformRotation
+  // (asserted).
+  void setTremor(const Tremor& tremor);
+  const Tremor& tremor() const { return tremor_; }
 
   // The via-poses in time order; the first two bracket the T-pose. Empty for uniformRotation.
   const std::vector<ViaPose>& viaPoses() const { return via_poses_; }
@@ -163,18 +197,15 @@ class ArmTrajectory {
 
  private:
   ArmTrajectory() = default;
-  // The joint coordinates that are interpolated: σ = β(cos φ, sin φ), γ, θ.
-  struct Coords {
-    double swing_x_rad = 0.0;
-    double swing_y_rad = 0.0;
-    double axial_rad = 0.0;
-    double elbow_rad = 0.0;
-  };
+  // The joint coordinates that are interpolated, rad: (σx, σy, γ, θ), σ = β(cos φ, sin φ).
+  using Coords = Eigen::Vector4d;
   Coords coordsAt(double t_s) const;
   void setCoordsFromPoses();
 
   std::vector<ViaPose> via_poses_;
   std::vector<Coords> via_coords_;
+  std::vector<Coords> via_rates_;  // d(coords)/dt at each via-pose, rad/s (0 at rest)
+  Tremor tremor_;
   bool uniform_ = false;
   Eigen::Vector3d uniform_rate_G_rad_s_ = Eigen::Vector3d::Zero();
   double uniform_elbow_rad_ = 0.0;

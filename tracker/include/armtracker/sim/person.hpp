@@ -24,6 +24,12 @@
 
 namespace armtracker::sim {
 
+// The arm relaxed in front of the body (plane of elevation, elevation), degrees: where a
+// person straightens and bends the elbow (kElbowExtended, kElbowFlexed, and the simulated
+// patient's elbow flexion, sim/patient.hpp).
+inline constexpr double kRelaxedPlaneDeg = 60.0;
+inline constexpr double kRelaxedElevationDeg = 15.0;
+
 enum class PersonCue { kFreeMotion, kHoldStill, kElbowExtended, kElbowFlexed, kTurnEveryWay, kTPose };
 
 // "free motion", "hold still", "elbow extended", "elbow flexed", "turn every way", "T-pose".
