@@ -21,8 +21,9 @@ namespace {
 
 void printSummary(const exercise::ExerciseSummary& s) {
   using namespace exercise;
-  std::printf("exercise %s, level %d: %d samples over %.1f s, %d repetitions, score %d\n",
-              exerciseKindName(s.config.kind), s.config.level, s.samples, s.duration_s, s.repetitions, s.score);
+  std::printf("exercise %s, level %d: %d samples over %.1f s, %d repetitions, score %d of %d\n",
+              exerciseKindName(s.config.kind), s.config.level, s.samples, s.duration_s, s.repetitions, s.score,
+              s.score_max);
   std::printf("%-22s %8s %8s\n", "range of motion", "max deg", "normal");
   std::printf("%-22s %8.1f %8.0f\n", "shoulder flexion", s.rom.flexion_max_deg, kNormalFlexionDeg);
   std::printf("%-22s %8.1f %8.0f\n", "shoulder extension", s.rom.extension_max_deg, kNormalExtensionDeg);
@@ -64,6 +65,7 @@ int runExercise(const std::vector<std::string>& words) {
   const exercise::ExerciseConfig config = exerciseConfigFromArgs(args, args.positional()[0], tracking.geometry);
   const std::string in = args.required("--replay");
   const std::string report_dir = args.required("--report");
+  const exercise_report::ReportInfo report_info = reportInfoFromArgs(args, in);
   exercise::ExerciseSession session(config);
 
   const io::ArmRecording recording = io::readArmRecording(in);
@@ -86,12 +88,12 @@ int runExercise(const std::vector<std::string>& words) {
   }
   printSummary(session.summary());
   try {
-    exercise_report::writeReport(report_dir, session);
+    exercise_report::writeReport(report_dir, session, report_info);
   } catch (const exercise_report::ReportError& e) {
     std::fprintf(stderr, "armtracker exercise: %s\n", e.what());
     return 2;
   }
-  std::fprintf(stderr, "%s: %zu samples scored -> %s/summary.json, samples.csv, plot.png\n", in.c_str(),
+  std::fprintf(stderr, "%s: %zu samples scored -> %s/report.html, report.pdf, summary.json, samples.csv, plot.png\n", in.c_str(),
                session.samples().size(), report_dir.c_str());
   return 0;
 }

@@ -125,8 +125,9 @@ int runView(const std::vector<std::string>& words) {
   if (const auto name = args.value("--exercise")) {
     outputs_params.exercise = std::make_shared<exercise::SharedExerciseSession>(exerciseConfigFromArgs(args, *name, params.geometry));
     run.exercise = outputs_params.exercise;
-  } else if (args.has("--report") || args.has("--level") || args.has("--movement") || args.has("--shape")) {
-    throw UsageError("--report, --level, --movement and --shape go with --exercise NAME");
+  } else if (args.has("--report") || args.has("--level") || args.has("--movement") || args.has("--shape") ||
+             args.has("--patient") || args.has("--patient-name")) {
+    throw UsageError("--report, --level, --movement, --shape, --patient and --patient-name go with --exercise NAME");
   }
   LiveOutputs outputs(outputs_params);
   // The session starts on the source the options name; the device panel can switch it.
@@ -165,8 +166,9 @@ int runView(const std::vector<std::string>& words) {
     const exercise::ExerciseSession scored = run.exercise->snapshot();
     std::fprintf(stderr, "exercise: %zu samples scored\n", scored.samples().size());
     if (const auto report = args.value("--report")) {
-      exercise_report::writeReport(*report, scored);
-      std::fprintf(stderr, "exercise report -> %s/summary.json, samples.csv, plot.png\n", report->c_str());
+      exercise_report::writeReport(*report, scored, reportInfoFromArgs(args, "live session"));
+      std::fprintf(stderr, "exercise report -> %s/report.html, report.pdf, summary.json, samples.csv, plot.png\n",
+                   report->c_str());
     }
   }
   return 0;

@@ -1,6 +1,7 @@
 #include "exercise_options.hpp"
 
 #include <stdexcept>
+#include <utility>
 
 #include "cli_args.hpp"
 
@@ -18,7 +19,8 @@ int wholeNumber(const Args& args, const char* option, double fallback, double lo
 
 }  // namespace
 
-const std::vector<std::string> kExerciseOptions = {"--level", "--seed", "--movement", "--shape"};
+const std::vector<std::string> kExerciseOptions = {"--level", "--seed", "--movement", "--shape", "--patient",
+                                                   "--patient-name"};
 
 exercise::ExerciseConfig exerciseConfigFromArgs(const Args& args, const std::string& name, const ArmGeometry& geometry) {
   exercise::ExerciseConfig config;
@@ -37,6 +39,19 @@ exercise::ExerciseConfig exerciseConfigFromArgs(const Args& args, const std::str
   config.geometry = geometry;
   asUsage([&] { config.validate(); return 0; });
   return config;
+}
+
+exercise_report::ReportInfo reportInfoFromArgs(const Args& args, const std::string& source) {
+  exercise_report::ReportInfo info;
+  for (const auto& [option, field] : {std::pair{"--patient", &info.patient_id}, std::pair{"--patient-name", &info.patient_name}}) {
+    *field = args.value(option).value_or("");
+    if (args.has(option) && field->find_first_not_of(" \t") == std::string::npos) {
+      throw UsageError(std::string(option) + ": expected a non-blank value, got '" + *field + "'");
+    }
+  }
+  info.date = exercise_report::localDateTimeNow();
+  info.source = source;
+  return info;
 }
 
 }  // namespace armtracker::cli

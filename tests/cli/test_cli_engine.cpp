@@ -133,13 +133,18 @@ TEST_CASE("view records the live stream, streams it and scores an exercise while
   const auto report = dir / "report";
   const auto r = run("view --headless --seconds 4 --frames 1 --size 320x180 --no-panels --out " + (dir / "s.png").string() +
                      " --motion shoulder_flexion --record " + rec.string() + " --udp 127.0.0.1:39599 --exercise rom --report " +
-                     report.string());
+                     report.string() + " --patient P-3");
   INFO(r.output);
   REQUIRE(r.status == 0);
   CHECK(r.output.find(" rows to " + rec.string()) != std::string::npos);  // "wrote N rows to FILE"
   CHECK(r.output.find("streamed ") != std::string::npos);
   CHECK(std::filesystem::exists(report / "summary.json"));
   CHECK(std::filesystem::exists(report / "plot.png"));
+  CHECK(std::filesystem::exists(report / "report.pdf"));
+  std::ifstream html_in(report / "report.html");
+  const std::string html((std::istreambuf_iterator<char>(html_in)), std::istreambuf_iterator<char>());
+  CHECK(html.find("ID P-3") != std::string::npos);
+  CHECK(html.find("live session") != std::string::npos);
   // The live recording is a recording: track reads it back.
   const auto back = run("track --in " + rec.string() + " --out " + (dir / "arm.csv").string());
   INFO(back.output);
@@ -151,6 +156,9 @@ TEST_CASE("view rejects exercise options without --exercise, and a bad stream de
   auto r = run("view --headless --seconds 1 --level 2");
   CHECK(r.status == 2);
   CHECK(r.output.find("go with --exercise NAME") != std::string::npos);
+  r = run("view --headless --seconds 1 --patient P-3");
+  CHECK(r.status == 2);
+  CHECK(r.output.find("--patient and --patient-name go with --exercise NAME") != std::string::npos);
   r = run("view --headless --seconds 1 --udp 127.0.0.1:notaport");
   CHECK(r.status == 2);
   CHECK(r.output.find("notaport") != std::string::npos);

@@ -1,7 +1,9 @@
 #include <doctest/doctest.h>
 
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <regex>
 
 #include "cli/cli_support.hpp"
 
@@ -18,10 +20,12 @@ TEST_CASE("cli exercise: scores a simulated recording end to end") {
   TempDir dir;
   const std::string rec = (dir / "abd.csv").string();
   REQUIRE(run("simulate --motion shoulder_abduction --seconds 14 --seed 2 --out " + rec).status == 0);
-  const auto r = run("exercise rom --movement shoulder_abduction --replay " + rec + " --report " + (dir / "rom").string());
+  const auto r = run("exercise rom --movement shoulder_abduction --patient P-17 --patient-name 'Jo Bloggs' --replay " + rec +
+                     " --report " + (dir / "rom").string());
   CAPTURE(r.output);
   REQUIRE(r.status == 0);
   CHECK(contains(r.output, "exercise rom, level 1"));
+  CHECK(contains(r.output, "of 100"));
   CHECK(contains(r.output, "shoulder abduction"));
   std::ifstream in(dir / "rom" / "summary.json");
   const nlohmann::json j = nlohmann::json::parse(in);
@@ -30,6 +34,15 @@ TEST_CASE("cli exercise: scores a simulated recording end to end") {
   CHECK(j["repetitions"].get<int>() >= 3);
   CHECK(contains(r.output, std::to_string(j["repetitions"].get<int>()) + " repetitions"));
   CHECK(std::filesystem::file_size(dir / "rom" / "plot.png") > 1000);
+  CHECK(j["patient"]["id"] == "P-17");
+  CHECK(j["patient"]["name"] == "Jo Bloggs");
+  CHECK(j["score_max"] == 100);
+  CHECK(std::regex_match(j["date"].get<std::string>(), std::regex(R"(\d{4}-\d\d-\d\d \d\d:\d\d)")));
+  std::ifstream html_in(dir / "rom" / "report.html");
+  const std::string html((std::istreambuf_iterator<char>(html_in)), std::istreambuf_iterator<char>());
+  CHECK(contains(html, "Jo Bloggs (ID P-17)"));
+  CHECK(contains(html, "abd.csv"));
+  CHECK(std::filesystem::file_size(dir / "rom" / "report.pdf") > 1000);
 
   for (const std::string name : {"reach --level 3 --seed 9", "path --shape figure_eight --level 2"}) {
     const auto e = run("exercise " + name + " --replay " + rec + " --report " + (dir / "other").string());
@@ -60,6 +73,8 @@ TEST_CASE("cli exercise: bad input gives a clear message and exit 2") {
       {"exercise rom --replay " + rec, "--report"},
       {"exercise --replay " + rec + report, "exercise needs one exercise name"},
       {"exercise rom --replay " + dir.write("bad.csv", "t,gyr_x\n0,abc\n").string() + report, "bad.csv"},
+      {"exercise rom --patient ' ' --replay " + rec + report, "--patient: expected a non-blank value, got ' '"},
+      {"exercise rom --patient-name '' --replay " + rec + report, "--patient-name: expected a non-blank value, got ''"},
   };
   for (const Case& c : cases) {
     const auto r = run(c.args);
@@ -72,4 +87,5 @@ TEST_CASE("cli exercise: bad input gives a clear message and exit 2") {
   const auto help = run("exercise --help");
   CHECK(help.status == 0);
   CHECK(contains(help.output, "usage: armtracker exercise reach|rom|path"));
+  CHECK(contains(help.output, "[--patient ID] [--patient-name NAME]"));
 }

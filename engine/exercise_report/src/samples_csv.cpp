@@ -26,17 +26,4 @@ void writeSamplesCsv(const std::filesystem::path& file, const std::vector<exerci
   }
 }
 
-void writeReport(const std::filesystem::path& dir, const exercise::ExerciseSession& session) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir)) {
-    throw ReportError(dir.string() + ": cannot create the report directory (" +
-                      (ec ? ec.message() : std::string("exists and is not a directory")) + ")");
-  }
-  const exercise::ExerciseSummary summary = session.summary();
-  writeSummaryJson(dir / "summary.json", summary);
-  writeSamplesCsv(dir / "samples.csv", session.samples());
-  writePlotPng(dir / "plot.png", summary, session.samples());
-}
-
 }  // namespace armtracker::exercise_report

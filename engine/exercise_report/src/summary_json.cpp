@@ -22,7 +22,7 @@ json angle(double max_deg, std::optional<double> normal_deg) {
 
 }  // namespace
 
-void writeSummaryJson(const std::filesystem::path& file, const exercise::ExerciseSummary& s) {
+void writeSummaryJson(const std::filesystem::path& file, const exercise::ExerciseSummary& s, const ReportInfo& info) {
   using namespace exercise;
   const ExerciseConfig& c = s.config;
   json j;
@@ -37,6 +37,22 @@ void writeSummaryJson(const std::filesystem::path& file, const exercise::Exercis
   j["duration_s"] = number(s.duration_s);
   j["repetitions"] = s.repetitions;
   j["score"] = s.score;
+  j["score_max"] = s.score_max;
+  j["patient"] = {{"id", info.patient_id.empty() ? json(nullptr) : json(info.patient_id)},
+                  {"name", info.patient_name.empty() ? json(nullptr) : json(info.patient_name)}};
+  j["date"] = info.date;
+  // Every quantity's name ends in its unit (docs/conventions.md, "Names, units and frames");
+  // the wrist and target positions are in G.
+  j["units"] = {{"_m", "m"},
+                {"_s", "s"},
+                {"_deg", "degree"},
+                {"_fraction", "share of the samples, 0..1"},
+                {"score", "points"},
+                {"score_max", "points"},
+                {"points", "points"}};
+  j["frames"] = {{"G", "the T-pose frame: origin at the shoulder joint centre, x to the person's right, y forward, "
+                       "z up (tracker/include/armtracker/exercise/body_model.hpp)"},
+                 {"positions", "G"}};
   j["range_of_motion"] = {
       {"movement", romMovementName(c.movement)},
       {"shoulder_flexion", angle(s.rom.flexion_max_deg, kNormalFlexionDeg)},
@@ -64,7 +80,11 @@ void writeSummaryJson(const std::filesystem::path& file, const exercise::Exercis
                          {"touched_s", number(r.touched_t_s)},
                          {"points", r.points}});
     }
-    j["reach"] = {{"touched", touched}, {"missed", missed}, {"targets", targets}};
+    j["reach"] = {{"touched", touched},
+                  {"missed", missed},
+                  {"time_limit_s", s.time_limit_s},
+                  {"frame", "G"},
+                  {"targets", targets}};
   }
   if (c.kind == ExerciseKind::kPathFollowing && s.path) {
     j["path"] = {{"shape", pathShapeName(c.shape)},

@@ -190,6 +190,6 @@ int PathExercise::repetitions() const {
   return static_cast<int>(std::floor(std::abs(progress())));
 }
 
-int PathExercise::score() const { return static_cast<int>(std::lround(100.0 * stats_.withinFraction())); }
+int PathExercise::score() const { return static_cast<int>(std::lround(kPathMaxScore * stats_.withinFraction())); }
 
 }  // namespace armtracker::exercise

@@ -128,7 +128,8 @@ void ReachExercise::update(const ExerciseInput& input) {
       r.entered_t_s = *inside_since_t_s_;
       r.touched_t_s = t;
       const double fraction = std::clamp(*r.reachTime_s() / params_.time_limit_s, 0.0, 1.0);
-      r.points = static_cast<int>(std::lround(50.0 + 50.0 * (1.0 - fraction)));
+      r.points = static_cast<int>(
+          std::lround(kReachTargetMinPoints + (kReachTargetMaxPoints - kReachTargetMinPoints) * (1.0 - fraction)));
       next();
       return;
     }

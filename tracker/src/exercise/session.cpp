@@ -114,12 +114,18 @@ int ExerciseSession::repetitions() const {
 }
 
 // reach: the targets' points; path: % of samples within tolerance; rom: the counted
-// movement's session maximum as % of its normal range (at most 100).
+// movement's session maximum as % of its normal range (at most kRomMaxScore).
 int ExerciseSession::score() const {
   if (reach_) return reach_->score();
   if (path_) return path_->score();
   const double fraction = movementMax_deg(config_.movement, rom_.extremes()) / movementNormal_deg(config_.movement);
-  return static_cast<int>(std::lround(100.0 * std::clamp(fraction, 0.0, 1.0)));
+  return static_cast<int>(std::lround(kRomMaxScore * std::clamp(fraction, 0.0, 1.0)));
+}
+
+int ExerciseSession::scoreMax() const {
+  if (reach_) return reach_->maxScore();
+  if (path_) return kPathMaxScore;
+  return kRomMaxScore;
 }
 
 ExerciseSummary ExerciseSession::summary() const {
@@ -132,8 +138,12 @@ ExerciseSummary ExerciseSession::summary() const {
   }
   s.repetitions = repetitions();
   s.score = score();
+  s.score_max = scoreMax();
   s.rom = rom_.extremes();
-  if (reach_) s.targets = reach_->results();
+  if (reach_) {
+    s.targets = reach_->results();
+    s.time_limit_s = reach_->params().time_limit_s;
+  }
   if (path_) {
     s.path = path_->path();
     s.path_stats = path_->stats();

@@ -41,6 +41,8 @@ enum class PathShape { kCircle, kFigureEight, kLine };
 const char* pathShapeName(PathShape shape);
 PathShape parsePathShape(const char* name);
 
+inline constexpr int kPathMaxScore = 100;
+
 struct PathParams {
   PathShape shape = PathShape::kCircle;
   // Size relative to the header's shapes. Default 1, range [0.3, 1.3].
@@ -99,7 +101,8 @@ class PathExercise {
   double progress() const;
   int repetitions() const;
   const PathStats& stats() const { return stats_; }
-  // round(100 · fraction of samples within tolerance).
+  // round(kPathMaxScore · fraction of samples within tolerance): kPathMaxScore when every
+  // sample is within tolerance.
   int score() const;
   const PathParams& params() const { return params_; }
 

@@ -73,6 +73,10 @@ struct RomParams {
 // of it below the target (shoulder 90/126/153°, elbow 75/105/127.5°).
 RomParams romParamsForLevel(RomMovement movement, int level, ArmSide side);
 
+// The rom exercise's score: the counted movement's session maximum as a share of its normal
+// range, in percent, capped at kRomMaxScore (the normal range reached or exceeded).
+inline constexpr int kRomMaxScore = 100;
+
 // Normal range of each signed angle's positive and negative side, deg (header).
 inline constexpr double kNormalFlexionDeg = 180.0;
 inline constexpr double kNormalExtensionDeg = 60.0;

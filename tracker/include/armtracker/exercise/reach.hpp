@@ -14,7 +14,9 @@
 //
 // Scoring. Reach time = time from a target's appearance to the wrist's entry into it that
 // began the successful hold. A touched target scores round(50 + 50·(1 − reach_time /
-// time_limit)) ∈ [50, 100] points, a missed one 0. Each touched target is one repetition.
+// time_limit)) ∈ [kReachTargetMinPoints, kReachTargetMaxPoints] = [50, 100] points, a missed
+// one 0, so a session's score is at most kReachTargetMaxPoints per target (a reach time under
+// 1 % of the time limit rounds to it). Each touched target is one repetition.
 #include <Eigen/Core>
 #include <optional>
 #include <vector>
@@ -24,6 +26,9 @@
 #include "armtracker/kinematics/arm_kinematics.hpp"
 
 namespace armtracker::exercise {
+
+inline constexpr int kReachTargetMinPoints = 50;
+inline constexpr int kReachTargetMaxPoints = 100;
 
 struct ReachParams {
   // Targets in the session. Default 8, range [1, 100].
@@ -92,6 +97,8 @@ class ReachExercise {
   // Every target: those already shown carry their times.
   const std::vector<ReachTargetResult>& results() const { return results_; }
   int score() const;
+  // kReachTargetMaxPoints per target (header).
+  int maxScore() const { return kReachTargetMaxPoints * static_cast<int>(results_.size()); }
   int touchedCount() const;
   int missedCount() const;
   const ReachParams& params() const { return params_; }

@@ -58,8 +58,12 @@ struct ExerciseSummary {
   double duration_s = 0.0;
   int repetitions = 0;
   int score = 0;
+  // The most `score` can be: reach kReachTargetMaxPoints per target, path kPathMaxScore,
+  // rom kRomMaxScore (reach.hpp, path_following.hpp, range_of_motion.hpp).
+  int score_max = 0;
   RomExtremes rom;                              // every exercise
   std::vector<ReachTargetResult> targets;       // reach
+  double time_limit_s = 0.0;                    // reach: a target's time limit
   std::optional<ExercisePath> path;             // path
   PathStats path_stats;                         // path
   double tolerance_m = 0.0;                     // path
@@ -111,6 +115,7 @@ class ExerciseSession {
   std::vector<ExerciseSampleRecord> samples_;
   int repetitions() const;
   int score() const;
+  int scoreMax() const;
 };
 
 }  // namespace armtracker::exercise
