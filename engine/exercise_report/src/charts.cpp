@@ -341,7 +341,7 @@ void drawWristView(cairo_t* cr, bool from_above, const ChartSize& size, const Ex
   cairo_move_to(cr, f.px(0.0), f.py(0.0) - 5.0);
   cairo_line_to(cr, f.px(0.0), f.py(0.0) + 5.0);
   cairo_stroke(cr);
-  drawText(cr, "shoulder", f.px(0.0) - 4.0, f.py(0.0) + 12.0, kTickSizePt, false, 1.0);
+  drawText(cr, "shoulder", f.px(0.0) + 4.0, f.py(0.0) + 12.0, kTickSizePt);
   if (s.path) {
     setColour(cr, kBlue);
     cairo_set_line_width(cr, 2.0);

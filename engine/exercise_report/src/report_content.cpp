@@ -1,5 +1,6 @@
 #include "report_content.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -36,6 +37,13 @@ const char* movementLabel(RomMovement m) {
   return "";
 }
 
+// "figure eight" for figure_eight: the command line's name in words.
+std::string shapeLabel(PathShape shape) {
+  std::string label = pathShapeName(shape);
+  std::replace(label.begin(), label.end(), '_', ' ');
+  return label;
+}
+
 std::string scoreMeaning(const ExerciseSummary& s) {
   switch (s.config.kind) {
     case ExerciseKind::kReach:
@@ -67,7 +75,7 @@ ReportContent reportContent(const ExerciseSummary& s, const ReportInfo& info) {
   switch (c.kind) {
     case ExerciseKind::kReach: exercise = format("reach, %zu targets (seed %u)", s.targets.size(), c.seed); break;
     case ExerciseKind::kRangeOfMotion: exercise = std::string("range of motion, counting ") + movementLabel(c.movement); break;
-    case ExerciseKind::kPathFollowing: exercise = std::string("path following, ") + pathShapeName(c.shape); break;
+    case ExerciseKind::kPathFollowing: exercise = std::string("path following, ") + shapeLabel(c.shape); break;
   }
   r.facts.emplace_back("Exercise", exercise);
   r.facts.emplace_back("Level", format("%d of 3", c.level));
@@ -117,7 +125,7 @@ ReportContent reportContent(const ExerciseSummary& s, const ReportInfo& info) {
                       format("tolerance %.0f mm", 1e3 * s.tolerance_m), "wrist to the nearest point of the path"});
     r.rows.push_back({"Deviation, maximum", format("%.1f mm", 1e3 * s.path_stats.max_deviation_m), "", ""});
     r.rows.push_back({"Within tolerance", format("%.0f %%", 100.0 * s.path_stats.withinFraction()), "of samples", ""});
-    r.rows.push_back({"Path length", format("%.2f m", s.path->length_m), "", pathShapeName(c.shape)});
+    r.rows.push_back({"Path length", format("%.2f m", s.path->length_m), "", shapeLabel(c.shape)});
   }
   r.notes.push_back("Angles are the ISB shoulder angles (Wu et al. 2005) relative to the trunk in the starting T-pose; "
                     "flexion and extension are elevation in the sagittal plane, abduction and adduction in the "

@@ -91,7 +91,7 @@ h1 { font-size: 17pt; margin: 0 0 0.4em; border-bottom: 2px solid #0072b2; paddi
 h2 { font-size: 12.5pt; margin: 1.2em 0 0.4em; }
 table { border-collapse: collapse; width: 100%; }
 th, td { text-align: left; padding: 0.25em 0.6em 0.25em 0; border-bottom: 1px solid #ddd; vertical-align: top; }
-th { border-bottom: 1.5px solid #555; }
+th { border-bottom: 1.5px solid #555; white-space: nowrap; }
 td.number { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
 table.facts th { border: none; font-weight: bold; width: 7em; padding-right: 1em; }
 table.facts td { border: none; }
