@@ -148,8 +148,11 @@ int runView(const std::vector<std::string>& words) {
       throw UsageError("--impairment goes with --simulate-patient");
     }
   } else if (args.has("--report") || args.has("--level") || args.has("--movement") || args.has("--shape") ||
-             args.has("--simulate-patient") || args.has("--impairment")) {
-    throw UsageError("--report, --level, --movement, --shape, --simulate-patient and --impairment go with --exercise NAME");
+             args.has("--simulate-patient") || args.has("--impairment") || args.has("--patient") ||
+             args.has("--patient-name")) {
+    throw UsageError(
+        "--report, --level, --movement, --shape, --simulate-patient, --impairment, --patient and --patient-name go with "
+        "--exercise NAME");
   }
   LiveOutputs outputs(outputs_params);
   // The session starts on the source the options name; the device panel can switch it.
@@ -188,8 +191,9 @@ int runView(const std::vector<std::string>& words) {
     const exercise::ExerciseSession scored = run.exercise->snapshot();
     std::fprintf(stderr, "exercise: %zu samples scored\n", scored.samples().size());
     if (const auto report = args.value("--report")) {
-      exercise_report::writeReport(*report, scored);
-      std::fprintf(stderr, "exercise report -> %s/summary.json, samples.csv, plot.png\n", report->c_str());
+      exercise_report::writeReport(*report, scored, reportInfoFromArgs(args, "live session"));
+      std::fprintf(stderr, "exercise report -> %s/report.html, report.pdf, summary.json, samples.csv, plot.png\n",
+                   report->c_str());
     }
   }
   return 0;
