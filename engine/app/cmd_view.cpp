@@ -2,7 +2,8 @@
 // recording (--replay) or the tracker's serial port (--device); all go through the same
 // pipeline (filter + kinematics on the worker thread). With no display the same run renders
 // headless and writes a contact sheet. The ImGui panels (calibration, tuning, device,
-// recording) are docked at the right edge in both; --no-panels leaves them out.
+// recording, exercise) are docked at the right edge in both; --no-panels leaves them out.
+// --exercise starts the session the Exercise tab starts.
 #include <algorithm>
 #include <cstdio>
 #include <memory>
@@ -21,7 +22,6 @@
 #include "device_options.hpp"
 #include "exercise_options.hpp"
 #include "live_outputs.hpp"
-#include "armtracker/exercise_report/report.hpp"
 #include "armtracker/stream/udp_sender.hpp"
 #include "armtracker/ui/viewer_session.hpp"
 
@@ -32,7 +32,7 @@ int runView(const std::vector<std::string>& words) {
   value_options.insert(value_options.end(), kViewValueOptions.begin(), kViewValueOptions.end());
   value_options.insert(value_options.end(), {"--device", "--replay", "--speed", "--motion", "--motion-speed", "--seed",
                                              "--seconds", "--frames", "--out", "--udp", "--vmc", "--vmc-mode", "--vmc-rate",
-                                             "--record", "--exercise", "--report"});
+                                             "--record", "--exercise", "--report", "--exercise-seconds", "--patient"});
   value_options.insert(value_options.end(), kDeviceOptions.begin(), kDeviceOptions.end());
   value_options.insert(value_options.end(), kExerciseOptions.begin(), kExerciseOptions.end());
   std::vector<std::string> flag_options = kViewFlagOptions;
@@ -122,11 +122,20 @@ int runView(const std::vector<std::string>& words) {
   } else if (args.has("--vmc-mode") || args.has("--vmc-rate")) {
     throw UsageError("--vmc-mode and --vmc-rate go with --vmc HOST:PORT");
   }
+  // An exercise starts as the Exercise tab starts one (ViewerSession), once the source runs.
+  std::optional<ui::ExerciseRequest> exercise_request;
   if (const auto name = args.value("--exercise")) {
-    outputs_params.exercise = std::make_shared<exercise::SharedExerciseSession>(exerciseConfigFromArgs(args, *name, params.geometry));
-    run.exercise = outputs_params.exercise;
-  } else if (args.has("--report") || args.has("--level") || args.has("--movement") || args.has("--shape")) {
-    throw UsageError("--report, --level, --movement and --shape go with --exercise NAME");
+    ui::ExerciseRequest r;
+    r.config = exerciseConfigFromArgs(args, *name, params.geometry);
+    r.duration_s = args.number("--exercise-seconds", 3600.0);
+    if (!(r.duration_s >= 5.0 && r.duration_s <= 3600.0)) throw UsageError("--exercise-seconds: expected 5 .. 3600");
+    r.patient = args.value("--patient").value_or("");
+    r.report_folder = args.value("--report").value_or("");  // none unless asked for, as before the tab
+    r.report_in_subfolder = false;
+    exercise_request = r;
+  } else if (args.has("--report") || args.has("--level") || args.has("--movement") || args.has("--shape") ||
+             args.has("--exercise-seconds") || args.has("--patient")) {
+    throw UsageError("--report, --level, --movement, --shape, --exercise-seconds and --patient go with --exercise NAME");
   }
   LiveOutputs outputs(outputs_params);
   // The session starts on the source the options name; the device panel can switch it.
@@ -152,6 +161,16 @@ int runView(const std::vector<std::string>& words) {
       throw UsageError("--record: " + session.views().recording.status);
     }
   }
+  if (exercise_request) {
+    ui::PanelEdits edits;
+    edits.exercise.start = *exercise_request;
+    session.apply(edits);
+    const ui::ExerciseView& started = session.views().exercise;
+    if (started.phase != ui::ExercisePhase::kRunning) {
+      session.disconnect();
+      throw UsageError("--exercise: " + started.status);
+    }
+  }
   const FrameStats stats = headless ? runViewerHeadless(session, params, options, run) : runViewerWindow(session, params, options, run);
   printFrameStats(stats, session.connected() ? session.pipeline().stats() : pipeline::PipelineStats{});
   if (args.has("--record")) {
@@ -159,16 +178,22 @@ int runView(const std::vector<std::string>& words) {
     edits.recording.stop_recording = true;
     session.apply(edits);
   }
-  session.disconnect();  // the worker stops before the outputs it feeds
-  if (const std::string line = outputs.summary(); !line.empty()) std::fprintf(stderr, "%s\n", line.c_str());
-  if (run.exercise) {
-    const exercise::ExerciseSession scored = run.exercise->snapshot();
-    std::fprintf(stderr, "exercise: %zu samples scored\n", scored.samples().size());
-    if (const auto report = args.value("--report")) {
-      exercise_report::writeReport(*report, scored);
-      std::fprintf(stderr, "exercise report -> %s/summary.json, samples.csv, plot.png\n", report->c_str());
+  {  // an exercise still running when the window closes ends as Stop ends it
+    ui::PanelEdits edits;
+    edits.exercise.stop = true;
+    session.apply(edits);
+    const ui::ExerciseView& ended = session.views().exercise;
+    if (ended.summary) {
+      std::fprintf(stderr, "exercise: %d samples scored, score %d / %d\n", ended.summary->samples, ended.progress.score,
+                   ended.progress.max_score);
+      if (ended.status_is_error) std::fprintf(stderr, "exercise: %s\n", ended.status.c_str());
+      if (!ended.report_dir.empty()) {
+        std::fprintf(stderr, "exercise report -> %s/summary.json, samples.csv, plot.png, patient.json\n", ended.report_dir.c_str());
+      }
     }
   }
+  session.disconnect();  // the worker stops before the outputs it feeds
+  if (const std::string line = outputs.summary(); !line.empty()) std::fprintf(stderr, "%s\n", line.c_str());
   return 0;
 }
 

@@ -10,7 +10,11 @@
 
 namespace armtracker::cli {
 
+// Markers, the path, and the reach guide (a line from the wrist to the active target).
 void addExerciseOverlay(const exercise::ExerciseOverlay& overlay, const glm::vec3& shoulder_world,
                         gfx::FrameScene& scene);
+// For exercise::kTouchConfirmationS after a target was touched: a disc at it that grows to three times its
+// radius and fades out (the patient view's "Well done!" goes with it).
+void addTouchConfirmation(const exercise::ExerciseProgress& progress, const glm::vec3& shoulder_world, gfx::FrameScene& scene);
 
 }  // namespace armtracker::cli

@@ -75,7 +75,6 @@ ui::RecorderHooks LiveOutputs::hooks() {
 void LiveOutputs::onState(const pipeline::ArmState& state, const pipeline::RawSample& sample) {
   states_.fetch_add(1, std::memory_order_relaxed);
   if (streamer_) streamer_->send(poseFrame(state, params_.geometry.side));
-  if (params_.exercise) params_.exercise->update(state);
   const std::lock_guard<std::mutex> lock(recorder_mutex_);
   if (recorder_) {
     recorder_->append(recordRow(state, sample));

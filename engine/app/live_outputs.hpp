@@ -1,8 +1,8 @@
 #pragma once
 // What a live session does with each tracked sample besides drawing it, on the pipeline's
 // worker thread (PipelineParams::on_state): the UDP pose stream and VMC (stream/), the
-// crash-safe recording (io/recorder.hpp, started and stopped from the recording panel), and
-// a rehabilitation exercise (exercise/). Each is optional; none can stop the tracking (the
+// crash-safe recording (io/recorder.hpp, started and stopped from the recording panel). (An
+// exercise is fed by ui::ViewerSession, which wraps this hook.) Each is optional; none can stop the tracking (the
 // streamer counts failures, the recorder reports them in its status).
 #include <atomic>
 #include <memory>
@@ -11,7 +11,6 @@
 #include <string>
 
 #include "armtracker/assets/arm_rig.hpp"
-#include "armtracker/exercise/shared_session.hpp"
 #include "armtracker/io/recorder.hpp"
 #include "armtracker/stream/pose_streamer.hpp"
 #include "armtracker/ui/viewer_session.hpp"
@@ -25,7 +24,6 @@ struct LiveOutputParams {
   stream::VmcMode vmc_mode = stream::VmcMode::kNonNormalised;  // --vmc-mode
   double vmc_rate_hz = stream::kVmcDefaultRateHz;               // --vmc-rate
   ArmGeometry geometry{};
-  std::shared_ptr<exercise::SharedExerciseSession> exercise;  // --exercise NAME; may be null
 };
 
 // The rig `view` draws (view::ArmView: the same file, rig discovery and fitting), as the VMC

@@ -17,6 +17,7 @@
 #include "armtracker/ui/imgui_layer.hpp"
 #include "armtracker/ui/view_status.hpp"
 #include "armtracker/ui/panels.hpp"
+#include "armtracker/ui/patient_view.hpp"
 #include "armtracker/ui/ui_probe.hpp"
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -138,6 +139,22 @@ void applyTextSizeKey(const gfx::KeyPress& key, ui::PanelLayout& layout) {
   }
 }
 
+// The exercise in the scene: targets, guide, path and a touch's confirmation.
+void addExercise(const ui::ExerciseView& exercise, const view::ArmView& arm_view, gfx::FrameScene& scene) {
+  if (exercise.phase != ui::ExercisePhase::kRunning && exercise.phase != ui::ExercisePhase::kPaused) return;
+  addExerciseOverlay(exercise.overlay, arm_view.shoulderWorld(), scene);
+  addTouchConfirmation(exercise.progress, arm_view.shoulderWorld(), scene);
+}
+
+// A session started since the last frame (from the tab or the command line) hides the panels:
+// the patient's view takes the window. P brings them back.
+void followExerciseSessions(const ui::ExerciseView& exercise, std::uint64_t& seen, bool& show_panels) {
+  if (exercise.sessions != seen) {
+    seen = exercise.sessions;
+    if (exercise.phase == ui::ExercisePhase::kRunning) show_panels = false;
+  }
+}
+
 }  // namespace
 
 void printFrameStats(const FrameStats& stats, const pipeline::PipelineStats& p) {
@@ -176,6 +193,8 @@ FrameStats runViewerHeadless(ui::ViewerSession& session, const ArmTrackingParams
                arm_view->triangleCount());
   StatsCollector stats;
   FrameRate frame_rate;
+  bool show_panels = run.panels;
+  std::uint64_t exercise_sessions = 0;
   std::vector<gfx::Image8> sheet;
   std::vector<pipeline::ArmState> scratch;
   const auto start = Clock::now();
@@ -189,11 +208,13 @@ FrameStats runViewerHeadless(ui::ViewerSession& session, const ArmTrackingParams
     if (elapsed_s >= seconds || !session.connected() || session.pipeline().finished()) break;
     if (followArm(session, options, arm_view)) camera = cameraFor(*arm_view, options.camera, session.geometry().side == ArmSide::kRight);
     if (layer) layer->setTextScale(states.layout.text_scale);
-    const DockedLayout docked = dockedLayout(run.panels, states.layout, options.width, options.width, options.height);
+    const ui::PanelViews& views = session.views();
+    followExerciseSessions(views.exercise, exercise_sessions, show_panels);
+    const DockedLayout docked = dockedLayout(show_panels, states.layout, options.width, options.width, options.height);
     fitViewTarget(view_target, docked.view_width_px, options.height);
     const TrackerSnapshot s = snapshot(session.pipeline(), options.scene.trail_seconds, scratch);
     gfx::FrameScene scene = arm_view->scene(s.now, s.history, camera, options.scene);
-    if (run.exercise) addExerciseOverlay(run.exercise->overlay(), arm_view->shoulderWorld(), scene);
+    addExercise(views.exercise, *arm_view, scene);
     renderer.draw(scene, *view_target);
     // UI, docked at the right edge beside the view (the contact sheet shows it too)
     ui::PanelEdits edits;
@@ -201,9 +222,10 @@ FrameStats runViewerHeadless(ui::ViewerSession& session, const ArmTrackingParams
       renderer.resolve(*view_target);
       layer->beginFrame(options.width, options.height, std::chrono::duration<double>(frame_start - previous_frame).count());
       ui::probe::beginFrame();
-      ui::drawPanels(session.views(), edits, states, options.width, options.height);
+      if (show_panels) ui::drawPanels(views, edits, states, options.width, options.height);
       frame_rate.frame(frame_start);
       drawViewStatus(session, s.state, docked.view_width, options.height, frame_rate);
+      ui::drawPatientView(views.exercise, docked.view_width, static_cast<float>(options.height));
       placeView(*view_target, *frame);
       layer->endFrame();
       ui::probe::endFrame();
@@ -237,6 +259,7 @@ FrameStats runViewerWindow(ui::ViewerSession& session, const ArmTrackingParams& 
   ui::ImGuiLayer layer(window.handle());
   ui::PanelStates& states = session.panelStates();
   bool show_panels = run.panels;
+  std::uint64_t exercise_sessions = 0;
   std::unique_ptr<view::ArmView> arm_view = std::make_unique<view::ArmView>(options.model_file, params.geometry, options.rig);
   bool right = params.geometry.side == ArmSide::kRight;
   gfx::OrbitCamera camera = cameraFor(*arm_view, options.camera, right);
@@ -292,6 +315,8 @@ FrameStats runViewerWindow(ui::ViewerSession& session, const ArmTrackingParams& 
     // ImGui lays out in window coordinates, which differ from pixels on a HiDPI screen.
     int window_width = width, window_height = height;
     glfwGetWindowSize(window.handle(), &window_width, &window_height);
+    const ui::PanelViews& views = session.views();
+    if (run.panels) followExerciseSessions(views.exercise, exercise_sessions, show_panels);
     const DockedLayout docked = dockedLayout(show_panels, states.layout, width, window_width, window_height);
     fitViewTarget(target, docked.view_width_px, height);
     if (!session.connected()) {  // disconnected from the device panel: the last pose stays
@@ -304,7 +329,7 @@ FrameStats runViewerWindow(ui::ViewerSession& session, const ArmTrackingParams& 
     const TrackerSnapshot s = session.connected() ? snapshot(session.pipeline(), scene_options.trail_seconds, scratch)
                                                   : TrackerSnapshot{};
     gfx::FrameScene scene = arm_view->scene(s.now, s.history, camera, scene_options);
-    if (run.exercise) addExerciseOverlay(run.exercise->overlay(), arm_view->shoulderWorld(), scene);
+    addExercise(views.exercise, *arm_view, scene);
     renderer.draw(scene, *target);
     renderer.resolve(*target);
     // The resolved sRGB image goes to the window's framebuffer as it is, at its left.
@@ -319,9 +344,10 @@ FrameStats runViewerWindow(ui::ViewerSession& session, const ArmTrackingParams& 
     layer.setTextScale(states.layout.text_scale);
     layer.beginFrame(width, height, std::chrono::duration<double>(frame_start - previous_frame).count());
     ui::probe::beginFrame();
-    if (show_panels) ui::drawPanels(session.views(), edits, states, window_width, window_height);
+    if (show_panels) ui::drawPanels(views, edits, states, window_width, window_height);
     frame_rate.frame(frame_start);
     drawViewStatus(session, s.state, docked.view_width, window_height, frame_rate);
+    ui::drawPatientView(views.exercise, docked.view_width, static_cast<float>(window_height));
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     layer.endFrame();
     ui::probe::endFrame();

@@ -7,8 +7,6 @@
 #include <memory>
 #include <string>
 
-#include "armtracker/exercise/shared_session.hpp"
-
 #include "armtracker/pipeline/pipeline.hpp"
 #include "armtracker/ui/viewer_session.hpp"
 #include "view_options.hpp"
@@ -20,10 +18,10 @@ struct ViewerRun {
   int sheet_frames = 12;        // headless: frames on the contact sheet
   std::string sheet_file = "armtracker-view.png";
   bool panels = true;           // draw the ImGui panels (window: P toggles them)
-  // A rehabilitation exercise fed by the pipeline (LiveOutputs); its targets and path are
-  // drawn in the scene. May be null.
-  std::shared_ptr<exercise::SharedExerciseSession> exercise;
 };
+// The exercise (ViewerSession: the Exercise tab or view --exercise) is drawn by both loops
+// alike: its targets, guide and path in the scene, the patient's view (ui/patient_view.hpp)
+// over the 3-D view; a newly started session hides the panels (P shows them again).
 
 // Frame timing measured over a run (printed at the end, and what the benchmark reports).
 struct FrameStats {

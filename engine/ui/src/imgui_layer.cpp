@@ -56,6 +56,9 @@ void ImGuiLayer::applyTextScale() {
   static bool said = false;
   if (*file && std::filesystem::exists(file)) {
     io.Fonts->AddFontFromFileTTF(file, 15.0f * wanted_scale_);
+    // The patient's view (patient_view.hpp) draws at 40 px and more: a font of its own,
+    // rasterised large and drawn at or below its size, stays sharp there.
+    io.Fonts->AddFontFromFileTTF(file, kDisplayFontPx);
   } else {
     if (!said) {
       std::fprintf(stderr, "viewer: the UI font %s is missing (apt-get install fonts-dejavu-core); using ImGui's built-in font\n",
@@ -102,6 +105,11 @@ void ImGuiLayer::endFrame() {
   glDisable(GL_FRAMEBUFFER_SRGB);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   if (srgb) glEnable(GL_FRAMEBUFFER_SRGB);
+}
+
+ImFont* displayFont() {
+  const ImFontAtlas* atlas = ImGui::GetIO().Fonts;
+  return atlas->Fonts.Size > 1 ? atlas->Fonts[1] : nullptr;
 }
 
 bool ImGuiLayer::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }

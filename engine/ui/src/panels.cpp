@@ -18,6 +18,7 @@ const char* tabName(PanelTab tab) {
     case PanelTab::kTuning: return "Tuning";
     case PanelTab::kDevice: return "Device";
     case PanelTab::kRecording: return "Recording";
+    case PanelTab::kExercise: return "Exercise";
   }
   return "";
 }
@@ -77,6 +78,10 @@ void drawPanels(const PanelViews& views, PanelEdits& edits, PanelStates& states,
     }
     if (tab(PanelTab::kRecording)) {
       drawRecordingPanel(views.recording, edits.recording, states.recording);
+      ImGui::EndTabItem();
+    }
+    if (tab(PanelTab::kExercise)) {
+      drawExercisePanel(views.exercise, edits.exercise, states.exercise);
       ImGui::EndTabItem();
     }
     // The text size, at the bar's end; the next frame is drawn at the new size.

@@ -1,10 +1,17 @@
 #include "armtracker/ui/viewer_session.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
+#include <ctime>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include "armtracker/device/serial_port.hpp"
+#include "armtracker/exercise_report/report.hpp"
 #include "armtracker/math/so3.hpp"
 #include "armtracker/pipeline/device_source.hpp"
 #include "armtracker/ui/config_store.hpp"
@@ -15,6 +22,22 @@ namespace {
 
 // Diagnostics shown in the plots: 10 s at 100 Hz.
 constexpr std::size_t kPlotSamples = 1000;
+
+// A name that is safe as a folder name: letters, digits, '-' and '_'; others become '_'.
+std::string folderSafe(const std::string& text) {
+  std::string out;
+  for (const char c : text) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+  return out;
+}
+
+std::string localTime(const char* format) {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  localtime_r(&now, &tm);
+  char text[64];
+  std::strftime(text, sizeof text, format, &tm);
+  return text;
+}
 
 std::vector<std::string> portNames() {
   std::vector<std::string> names;
@@ -30,7 +53,17 @@ ViewerSession::ViewerSession(pipeline::PipelineParams params, pipeline::Simulato
       recorder_(std::move(recorder)),
       config_(params_.tracking.filters),
       ports_(portNames()) {
-  if (recorder_.on_state) params_.on_state = recorder_.on_state;
+  // Every published state goes to the recorder's hook and to the exercise in the slot, if any.
+  params_.on_state = [on_state = recorder_.on_state, slot = exercise_slot_](const pipeline::ArmState& state,
+                                                                             const pipeline::RawSample& sample) {
+    if (on_state) on_state(state, sample);
+    std::shared_ptr<exercise::SharedExerciseSession> session;
+    {
+      const std::lock_guard<std::mutex> lock(slot->mutex);
+      session = slot->session;
+    }
+    if (session) session->update(state);
+  };
   if (recorder_.on_status) params_.on_status = recorder_.on_status;
   // The wizard starts from the arm being tracked (the command line's --side and lengths).
   calibration::CalibrationProfile start;
@@ -245,6 +278,27 @@ const PanelViews& ViewerSession::views() {
   r.recorded_s = recording_active_ && recorder_.recorded_s ? recorder_.recorded_s() : 0.0;
   r.status = recording_status_;
   r.status_is_error = recording_failed_;
+  ExerciseView& x = views_.exercise;
+  x.phase = exercise_phase_;
+  x.sessions = exercise_sessions_;
+  x.request = exercise_request_;
+  x.geometry = params_.tracking.geometry;
+  x.status = exercise_status_;
+  x.status_is_error = exercise_failed_;
+  x.summary = exercise_phase_ == ExercisePhase::kComplete ? exercise_summary_ : std::nullopt;
+  x.report_dir = exercise_phase_ == ExercisePhase::kComplete ? exercise_written_dir_ : "";
+  x.overlay = {};
+  if (exercise_ && exercise_phase_ != ExercisePhase::kIdle) {
+    x.progress = exercise_->progress();
+    x.gauges = exercise_->gauges();
+    if (exercise_phase_ != ExercisePhase::kComplete) x.overlay = exercise_->overlay();
+  } else {
+    x.progress = {};
+    x.gauges.clear();
+  }
+  x.elapsed_s = std::isfinite(x.progress.t_s) ? x.progress.t_s - x.progress.start_t_s : 0.0;
+  x.remaining_s = std::max(0.0, exercise_request_.duration_s - x.elapsed_s);
+
   if (pipeline_ && source_.kind == SourceKind::kReplay) {
     r.replay = ReplayView{replay_control_->position_s(), replay_control_->duration_s(), replay_control_->speed(),
                               replay_control_->paused()};
@@ -366,7 +420,117 @@ void ViewerSession::applyRecordingEdits(const RecordingEdits& e) {
   if (e.seek_s) replay_control_->seek(*e.seek_s);
 }
 
+void ViewerSession::startExercise(const ExerciseRequest& request) {
+  ExerciseRequest r = request;
+  r.config.geometry = params_.tracking.geometry;  // the arm being tracked
+  std::shared_ptr<exercise::SharedExerciseSession> session;
+  std::string report_dir;
+  try {
+    if (!(r.duration_s >= 5.0 && r.duration_s <= 3600.0)) {
+      throw std::invalid_argument("duration = " + std::to_string(r.duration_s) + " s, expected a value in [5, 3600]");
+    }
+    session = std::make_shared<exercise::SharedExerciseSession>(r.config);  // validates; places the targets
+    if (!r.report_folder.empty()) {
+      // Made now, so a folder that cannot be made is said at once, not after the session.
+      std::filesystem::path dir = r.report_folder;
+      if (r.report_in_subfolder) {
+        dir /= folderSafe(r.patient.empty() ? "patient" : r.patient) + "-" + exercise::exerciseKindName(r.config.kind) + "-" +
+               localTime("%Y%m%d-%H%M%S");
+      }
+      std::error_code error;
+      std::filesystem::create_directories(dir, error);
+      if (error || !std::filesystem::is_directory(dir)) {
+        throw std::runtime_error("cannot make the report folder " + dir.string() + ": " +
+                                 (error ? error.message() : "not a folder"));
+      }
+      report_dir = dir.string();
+    }
+  } catch (const std::exception& e) {
+    exercise_status_ = std::string("not started: ") + e.what();
+    exercise_failed_ = true;
+    return;
+  }
+  exercise_ = session;
+  {
+    const std::lock_guard<std::mutex> lock(exercise_slot_->mutex);
+    exercise_slot_->session = session;
+  }
+  exercise_request_ = r;
+  exercise_report_dir_ = report_dir;
+  exercise_written_dir_.clear();
+  exercise_summary_.reset();
+  exercise_phase_ = ExercisePhase::kRunning;
+  ++exercise_sessions_;
+  exercise_failed_ = false;
+  exercise_status_ = std::string("running ") + exercise::exerciseKindName(r.config.kind) + " level " +
+                     std::to_string(r.config.level) + (report_dir.empty() ? ", no report" : ", report to " + report_dir);
+  // The tab shows what runs, whoever started it (the tab, or view --exercise).
+  ExercisePanelState& tab = panel_states_.exercise;
+  tab.kind = static_cast<int>(r.config.kind);
+  tab.level = r.config.level - 1;
+  tab.movement = static_cast<int>(r.config.movement);
+  tab.shape = static_cast<int>(r.config.shape);
+  tab.duration_s = static_cast<int>(std::lround(r.duration_s));
+  std::snprintf(tab.patient, sizeof tab.patient, "%s", r.patient.c_str());
+  std::snprintf(tab.report_folder, sizeof tab.report_folder, "%s", r.report_folder.c_str());
+}
+
+void ViewerSession::stopExercise() {
+  if (!exercise_ || (exercise_phase_ != ExercisePhase::kRunning && exercise_phase_ != ExercisePhase::kPaused)) return;
+  {
+    const std::lock_guard<std::mutex> lock(exercise_slot_->mutex);
+    exercise_slot_->session.reset();  // the worker scores no more
+  }
+  const exercise::ExerciseSession scored = exercise_->snapshot();
+  exercise_summary_ = scored.summary();
+  exercise_phase_ = ExercisePhase::kComplete;
+  exercise_failed_ = false;
+  char text[128];
+  std::snprintf(text, sizeof text, "complete: score %d / %d, %d samples", exercise_->progress().score, exercise_->progress().max_score,
+                exercise_summary_->samples);
+  exercise_status_ = text;
+  if (exercise_report_dir_.empty()) return;
+  try {
+    exercise_report::writeReport(exercise_report_dir_, scored);
+    const std::filesystem::path patient_file = std::filesystem::path(exercise_report_dir_) / "patient.json";
+    const ArmGeometry& g = exercise_request_.config.geometry;
+    const nlohmann::json patient = {{"patient", exercise_request_.patient},
+                                    {"arm", g.side == ArmSide::kLeft ? "left" : "right"},
+                                    {"upper_arm_m", g.upper_arm_length_m},
+                                    {"forearm_m", g.forearm_length_m},
+                                    {"exercise", exercise::exerciseKindName(exercise_request_.config.kind)},
+                                    {"level", exercise_request_.config.level},
+                                    {"duration_s", exercise_request_.duration_s},
+                                    {"stopped", localTime("%Y-%m-%d %H:%M:%S")}};
+    std::ofstream out(patient_file);
+    out << patient.dump(2) << "\n";
+    if (!out.flush()) throw std::runtime_error("cannot write " + patient_file.string());
+    exercise_written_dir_ = exercise_report_dir_;
+    exercise_status_ += "; report written to " + exercise_report_dir_;
+  } catch (const std::exception& e) {
+    exercise_status_ = std::string("report not written: ") + e.what();
+    exercise_failed_ = true;
+  }
+}
+
+void ViewerSession::applyExerciseEdits(const ExerciseEdits& e) {
+  if (e.stop) stopExercise();
+  if (e.paused && exercise_ && exercise_phase_ != ExercisePhase::kComplete && exercise_phase_ != ExercisePhase::kIdle) {
+    exercise_->setPaused(*e.paused);
+    exercise_phase_ = *e.paused ? ExercisePhase::kPaused : ExercisePhase::kRunning;
+  }
+  if (e.dismiss && exercise_phase_ == ExercisePhase::kComplete) exercise_phase_ = ExercisePhase::kIdle;
+  if (e.start && exercise_phase_ != ExercisePhase::kRunning && exercise_phase_ != ExercisePhase::kPaused) startExercise(*e.start);
+  // Time up, or every reach target done: the session ends by itself.
+  if (exercise_phase_ == ExercisePhase::kRunning) {
+    const exercise::ExerciseProgress p = exercise_->progress();
+    const double elapsed_s = std::isfinite(p.t_s) ? p.t_s - p.start_t_s : 0.0;
+    if (p.finished || elapsed_s >= exercise_request_.duration_s) stopExercise();
+  }
+}
+
 void ViewerSession::apply(const PanelEdits& edits) {
+  applyExerciseEdits(edits.exercise);
   applyFilterEdits(edits.filter);
   applyCalibrationEdits(edits.calibration);
   applyRecordingEdits(edits.recording);

@@ -34,10 +34,13 @@ double movementMax_deg(RomMovement movement, const RomExtremes& e) {
   return 0.0;
 }
 
-// Overlay colours (linear RGB): the active target, a touched one, the path, the nearest point.
-const Eigen::Vector4f kActiveRgba(1.0f, 0.75f, 0.1f, 0.85f);
-const Eigen::Vector4f kInsideRgba(0.2f, 1.0f, 0.3f, 0.9f);
-const Eigen::Vector4f kTouchedRgba(0.2f, 0.8f, 0.3f, 0.35f);
+// Overlay colours (linear RGB): the active target (green: "reach the green target"), the
+// same target with the wrist inside it (lighter), a touched one (faint), the guide line, the
+// path, the nearest point.
+const Eigen::Vector4f kActiveRgba(0.05f, 0.85f, 0.12f, 0.85f);
+const Eigen::Vector4f kInsideRgba(0.6f, 1.0f, 0.6f, 0.95f);
+const Eigen::Vector4f kTouchedRgba(0.3f, 0.5f, 0.3f, 0.35f);
+const Eigen::Vector4f kGuideRgba(0.1f, 0.9f, 0.2f, 1.0f);
 const Eigen::Vector4f kPathRgba(0.3f, 0.6f, 1.0f, 0.8f);
 const Eigen::Vector4f kOffPathRgba(1.0f, 0.25f, 0.2f, 0.9f);
 
@@ -153,6 +156,10 @@ ExerciseOverlay ExerciseSession::overlay() const {
       const ReachTarget& t = results[*active].target;
       const bool inside = reach_->distanceToTarget_m() <= t.radius_m;
       o.markers.push_back({t.position_G_m, t.radius_m, inside ? kInsideRgba : kActiveRgba});
+      if (!samples_.empty() && !inside) {
+        o.guide_G_m = {samples_.back().wrist_G_m, t.position_G_m};
+        o.guide_rgba = kGuideRgba;
+      }
     } else if (!reach_->finished() && !results.empty()) {
       o.markers.push_back({results.front().target.position_G_m, results.front().target.radius_m, kActiveRgba});
     }
@@ -167,6 +174,40 @@ ExerciseOverlay ExerciseSession::overlay() const {
     }
   }
   return o;
+}
+
+ExerciseProgress ExerciseSession::progress() const {
+  ExerciseProgress p;
+  if (!samples_.empty()) {
+    p.t_s = samples_.back().t_s;
+    p.start_t_s = samples_.front().t_s;
+  }
+  p.score = score();
+  p.repetitions = repetitions();
+  p.finished = finished();
+  if (reach_) {
+    const auto& results = reach_->results();
+    p.target_count = static_cast<int>(results.size());
+    p.max_score = 100 * p.target_count;
+    p.touched = reach_->touchedCount();
+    p.missed = reach_->missedCount();
+    p.target_time_limit_s = reach_->params().time_limit_s;
+    if (const auto active = reach_->activeTarget()) {
+      p.active_target = static_cast<int>(*active);
+      const ReachTargetResult& r = results[*active];
+      if (r.shown_t_s) p.target_remaining_s = std::max(0.0, p.target_time_limit_s - (p.t_s - *r.shown_t_s));
+      p.inside_target = reach_->distanceToTarget_m() <= r.target.radius_m;
+    }
+    for (const ReachTargetResult& r : results) {
+      if (r.touched_t_s && (!p.last_touch_t_s || *r.touched_t_s >= *p.last_touch_t_s)) {
+        p.last_touch_t_s = r.touched_t_s;
+        p.last_touch_points = r.points;
+        p.last_touch_G_m = r.target.position_G_m;
+      }
+    }
+  }
+  if (path_ && path_->last()) p.on_path = path_->last()->deviation_m <= path_->params().tolerance_m;
+  return p;
 }
 
 std::vector<RomGauge> ExerciseSession::gauges() const {

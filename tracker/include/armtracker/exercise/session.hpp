@@ -7,6 +7,7 @@
 // tracked recording. The ISB / clinical angles (range_of_motion.hpp) are computed for every
 // exercise, so each report can plot them.
 #include <Eigen/Core>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -76,6 +77,39 @@ struct ExerciseOverlay {
   std::vector<Eigen::Vector3d> path_G_m;  // empty unless path following
   bool path_closed = false;
   Eigen::Vector4f path_rgba = Eigen::Vector4f::Ones();
+  // Reach: a guide from the wrist to the active target's centre (two points), so the patient
+  // sees which way to go; empty without an active target or before the first sample.
+  std::vector<Eigen::Vector3d> guide_G_m;
+  Eigen::Vector4f guide_rgba = Eigen::Vector4f::Ones();
+};
+
+// How long a viewer confirms a touched target (the patient view's ring and "Well done!"), s.
+inline constexpr double kTouchConfirmationS = 1.0;
+
+// Where a session stands, for the patient-facing view (engine/ui patient_view.hpp): the
+// score against its maximum, the newest sample's time and, for reach, the active target, its
+// time left and the latest touch (the confirmation is shown for a while after it). Times are
+// sample times (s); NaN before the first sample.
+struct ExerciseProgress {
+  double t_s = std::numeric_limits<double>::quiet_NaN();        // newest sample
+  double start_t_s = std::numeric_limits<double>::quiet_NaN();  // first sample
+  int score = 0;
+  // reach: 100 per target; rom: 100 (% of the movement's normal range); path: 100 (% of the
+  // samples within tolerance).
+  int max_score = 100;
+  int repetitions = 0;
+  bool finished = false;  // reach: every target touched or missed
+  // reach
+  int target_count = 0, touched = 0, missed = 0;
+  std::optional<int> active_target;  // index of the target shown now
+  double target_time_limit_s = 0.0;
+  double target_remaining_s = std::numeric_limits<double>::quiet_NaN();  // active target's time left
+  bool inside_target = false;          // the wrist is inside the active target
+  std::optional<double> last_touch_t_s;  // when the latest target was touched
+  int last_touch_points = 0;
+  Eigen::Vector3d last_touch_G_m = Eigen::Vector3d::Zero();
+  // path: the wrist within tolerance of the path at the newest sample
+  bool on_path = false;
 };
 
 // One live gauge of the range-of-motion panel: the angle now, the session's extreme, and the
@@ -101,6 +135,7 @@ class ExerciseSession {
   // Flexion, extension, abduction, adduction, elbow flexion: for every exercise (a panel reads
   // them per frame; all 0 before the first sample).
   std::vector<RomGauge> gauges() const;
+  ExerciseProgress progress() const;
   const ExerciseConfig& config() const { return config_; }
 
  private:

@@ -4,7 +4,13 @@
 // rate), and the render thread, which reads the overlay once per frame. A mutex guards it:
 // update() costs microseconds (a windowed path search, a few comparisons), far below the
 // 10 ms between samples, and overlay() copies a few markers and the path.
+//
+// Pausing (the viewer's Exercise tab): while paused the states are not scored, and on resume
+// the session's clock continues from where it stopped: every later state is fed with its time
+// less the pauses (each pause's length less one sample period), so a target's time limit and
+// the session's duration count only the time the exercise ran.
 #include <mutex>
+#include <optional>
 
 #include "armtracker/exercise/session.hpp"
 
@@ -15,7 +21,30 @@ class SharedExerciseSession {
   explicit SharedExerciseSession(const ExerciseConfig& config) : session_(config) {}
   void update(const pipeline::ArmState& state) {
     const std::lock_guard<std::mutex> lock(mutex_);
-    session_.update(state);
+    if (paused_) return;
+    if (paused_after_t_s_) {
+      // The first state after a pause follows the last one before it by one sample period.
+      pause_total_s_ += state.t_s - *paused_after_t_s_ - last_step_s_;
+      paused_after_t_s_.reset();
+    }
+    if (last_t_s_) last_step_s_ = state.t_s - *last_t_s_;
+    last_t_s_ = state.t_s;
+    pipeline::ArmState shifted = state;
+    shifted.t_s -= pause_total_s_;
+    session_.update(shifted);
+  }
+  void setPaused(bool paused) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (paused && !paused_ && last_t_s_) paused_after_t_s_ = last_t_s_;
+    paused_ = paused;
+  }
+  bool paused() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return paused_;
+  }
+  ExerciseProgress progress() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return session_.progress();
   }
   ExerciseOverlay overlay() const {
     const std::lock_guard<std::mutex> lock(mutex_);
@@ -38,6 +67,12 @@ class SharedExerciseSession {
  private:
   mutable std::mutex mutex_;
   ExerciseSession session_;
+  bool paused_ = false;
+  std::optional<double> last_t_s_;          // the newest state fed, in the source's time
+  std::optional<double> paused_after_t_s_;  // set by a pause, cleared by the next state fed
+  double last_step_s_ = 0.0;                // the sample period before the pause
+  double pause_total_s_ = 0.0;              // subtracted from every state's time
+
 };
 
 }  // namespace armtracker::exercise

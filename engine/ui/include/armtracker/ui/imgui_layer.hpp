@@ -14,6 +14,12 @@ struct GLFWwindow;
 
 namespace armtracker::ui {
 
+// A second DejaVu Sans, rasterised at kDisplayFontPx whatever the text scale, for large text
+// (the patient's view): drawn at or below that size it stays sharp. nullptr without the font
+// file (then the UI font is scaled up instead).
+inline constexpr float kDisplayFontPx = 72.0f;
+ImFont* displayFont();
+
 class ImGuiLayer {
  public:
   ImGuiLayer();                             // headless

@@ -5,7 +5,7 @@
 // threads or I/O in here. Panel-local widget state (text being typed, the selected plot)
 // lives in XxxPanelState, owned by the app.
 //
-// All four share one window docked at the right edge (panelRect()), one tab each; the 3-D
+// All five share one window docked at the right edge (panelRect()), one tab each; the 3-D
 // view is drawn beside it, never under it.
 #include <cstdint>
 #include <optional>
@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "armtracker/calibration/wizard.hpp"
+#include "armtracker/exercise/session.hpp"
 #include "armtracker/filter/filter_factory.hpp"
 #include "armtracker/pipeline/device_source.hpp"
 #include "armtracker/pipeline/pipeline.hpp"
@@ -151,8 +152,61 @@ struct RecordingPanelState {
 };
 void drawRecordingPanel(const RecordingView& view, RecordingEdits& edits, RecordingPanelState& state);
 
+// ---- exercise session (the therapist's side; the patient's is patient_view.hpp) ----
+// One session as the Exercise tab (or `view --exercise`) starts it. The arm (side, l_u, l_f)
+// is not chosen here: it is the one tracked, ViewerSession::geometry() (the calibration
+// profile in use, or the command line's).
+struct ExerciseRequest {
+  exercise::ExerciseConfig config{};  // kind, level 1..3, seed, movement (rom), shape (path); geometry ignored
+  // Session length, s of exercise time (pauses excluded), [5, 3600]; a reach session also
+  // ends when its last target is touched or missed.
+  double duration_s = 120.0;
+  std::string patient;  // id or name, for the report; may be empty
+  // Where Stop writes the report (summary.json, samples.csv, plot.png, patient.json); empty =
+  // no report. With report_in_subfolder, in a new folder per session inside it,
+  // PATIENT-EXERCISE-YYYYmmdd-HHMMSS; without (view --exercise --report DIR), in it directly.
+  std::string report_folder = "exercise-reports";
+  bool report_in_subfolder = true;
+};
+// Idle: nothing started (or the last summary dismissed); complete: stopped, the summary shown.
+enum class ExercisePhase { kIdle, kRunning, kPaused, kComplete };
+const char* exercisePhaseName(ExercisePhase phase);  // "idle", "running", "paused", "complete"
+struct ExerciseView {
+  ExercisePhase phase = ExercisePhase::kIdle;
+  std::uint64_t sessions = 0;  // started so far: the frame loop hides the panels when it grows
+  ExerciseRequest request{};   // the running (or last) session's
+  ArmGeometry geometry{};      // the arm being tracked, which a started session uses
+  exercise::ExerciseProgress progress{};
+  std::vector<exercise::RomGauge> gauges;  // rom: the session maxima against normal ranges
+  exercise::ExerciseOverlay overlay{};     // drawn in the 3-D view while running or paused
+  double elapsed_s = 0.0;                  // exercise time so far (from the first tracked sample)
+  double remaining_s = 0.0;                // duration_s − elapsed_s, ≥ 0
+  std::optional<exercise::ExerciseSummary> summary;  // complete
+  std::string report_dir;                  // complete: where the report was written, "" if none
+  std::string status;                      // the last start / stop result
+  bool status_is_error = false;            // ... and it failed: drawn in red
+};
+struct ExerciseEdits {
+  std::optional<ExerciseRequest> start;
+  std::optional<bool> paused;
+  bool stop = false;     // ends the session, writes the report
+  bool dismiss = false;  // complete → idle (the summary leaves the patient's view)
+};
+struct ExercisePanelState {
+  int kind = 0;      // 0 reach, 1 range of motion, 2 path
+  int level = 0;     // 0..2 = level 1..3
+  int movement = 0;  // exercise::RomMovement
+  int shape = 0;     // exercise::PathShape
+  int duration_s = 120;
+  char patient[65] = "";
+  char report_folder[256] = "exercise-reports";
+};
+// What Start asks for with these choices (the panel's fields, clamped to their ranges).
+ExerciseRequest exerciseRequest(const ExercisePanelState& state);
+void drawExercisePanel(const ExerciseView& view, ExerciseEdits& edits, ExercisePanelState& state);
+
 // ---- the docked window ----
-enum class PanelTab { kCalibration, kTuning, kDevice, kRecording };
+enum class PanelTab { kCalibration, kTuning, kDevice, kRecording, kExercise };
 struct PanelRect {
   float x = 0, y = 0, width = 0, height = 0;  // pixels, origin top left
 };
@@ -175,18 +229,21 @@ struct PanelViews {
   FilterView filter;
   DeviceView device;
   RecordingView recording;
+  ExerciseView exercise;
 };
 struct PanelEdits {
   CalibrationEdits calibration;
   FilterEdits filter;
   DeviceEdits device;
   RecordingEdits recording;
+  ExerciseEdits exercise;
 };
 struct PanelStates {
   CalibrationPanelState calibration;
   NoisePanelState noise;
   DevicePanelState device;
   RecordingPanelState recording;
+  ExercisePanelState exercise;
   PanelLayout layout;
   std::optional<PanelTab> select_tab;  // selects this tab on the next frame, then clears
 };

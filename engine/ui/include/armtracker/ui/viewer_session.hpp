@@ -16,6 +16,7 @@
 
 #include "armtracker/calibration/wizard.hpp"
 #include "armtracker/device/virtual_device.hpp"
+#include "armtracker/exercise/shared_session.hpp"
 #include "armtracker/io/arm_recording.hpp"
 #include "armtracker/pipeline/pipeline.hpp"
 #include "armtracker/pipeline/sample_source.hpp"
@@ -73,6 +74,8 @@ class ViewerSession {
   // This frame's snapshot for the panels. Also feeds the wizard the samples that arrived
   // since the previous call.
   const PanelViews& views();
+  // Applies the edits, then ends a running exercise whose time is up or whose reach targets
+  // are all done (writing its report), so the frame loop calls it after every frame.
   void apply(const PanelEdits& edits);
   PanelStates& panelStates() { return panel_states_; }
 
@@ -83,6 +86,9 @@ class ViewerSession {
   void applyFilterEdits(const FilterEdits& edits);
   void applyCalibrationEdits(const CalibrationEdits& edits);
   void applyRecordingEdits(const RecordingEdits& edits);
+  void applyExerciseEdits(const ExerciseEdits& edits);
+  void startExercise(const ExerciseRequest& request);
+  void stopExercise();
   void submit(const FilterConfig& config);
   void stopVirtualDevice();
 
@@ -109,6 +115,23 @@ class ViewerSession {
   bool recording_active_ = false;
   bool recording_failed_ = false;  // recording_status_ is an error
   std::string recording_file_;
+
+  // The exercise (the Exercise tab, or view --exercise). The worker feeds whatever session the
+  // slot holds (every published state, PipelineParams::on_state); the UI thread swaps it.
+  struct ExerciseSlot {
+    std::mutex mutex;
+    std::shared_ptr<exercise::SharedExerciseSession> session;
+  };
+  std::shared_ptr<ExerciseSlot> exercise_slot_ = std::make_shared<ExerciseSlot>();
+  std::shared_ptr<exercise::SharedExerciseSession> exercise_;  // the running or last session
+  ExercisePhase exercise_phase_ = ExercisePhase::kIdle;
+  ExerciseRequest exercise_request_;
+  std::uint64_t exercise_sessions_ = 0;
+  std::string exercise_report_dir_;   // the running session's report folder ("" = none)
+  std::string exercise_written_dir_;  // where the last report was written
+  std::optional<exercise::ExerciseSummary> exercise_summary_;
+  std::string exercise_status_;
+  bool exercise_failed_ = false;
 
   std::vector<std::string> ports_;
   std::vector<pipeline::FilterDiagnosticsSample> diagnostics_;
