@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <cstdio>
 #include <thread>
@@ -143,6 +144,14 @@ void applyTextSizeKey(const gfx::KeyPress& key, ui::PanelLayout& layout) {
 void addExercise(const ui::ExerciseView& exercise, const view::ArmView& arm_view, gfx::FrameScene& scene) {
   if (exercise.phase != ui::ExercisePhase::kRunning && exercise.phase != ui::ExercisePhase::kPaused) return;
   addExerciseOverlay(exercise.overlay, arm_view.shoulderWorld(), scene);
+  // A halo that pulses (once a second) around the active target, so it is found at a glance.
+  if (exercise.progress.active_target && !exercise.overlay.markers.empty() && std::isfinite(exercise.progress.t_s)) {
+    gfx::Marker halo = scene.markers.back();
+    const double pulse = 0.5 + 0.5 * std::sin(2.0 * 3.14159265358979 * exercise.progress.t_s);
+    halo.radius_m *= static_cast<float>(1.35 + 0.25 * pulse);
+    halo.color.a = static_cast<float>(0.15 + 0.2 * pulse);
+    scene.markers.push_back(halo);
+  }
   addTouchConfirmation(exercise.progress, arm_view.shoulderWorld(), scene);
 }
 

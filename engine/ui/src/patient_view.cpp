@@ -196,13 +196,14 @@ void drawPatientView(const ExerciseView& view, float view_width, float display_h
   const float row = instruction.w + margin;
   const ImVec4 score = bigText("##patient_score", "Score " + s.score, info_px, ImVec2(margin, row), ImVec2(0, 0), gold, w * 0.45f);
   probe::rect("patient score", score.x, score.y, score.z, score.w);
-  bigText("##patient_time", "Time left " + s.time_left, info_px, ImVec2(w - margin, row), ImVec2(1, 0),
-          view.remaining_s < 10.0 ? red : white, w * 0.45f);
+  const ImVec4 time = bigText("##patient_time", "Time left " + s.time_left, info_px, ImVec2(w - margin, row), ImVec2(1, 0),
+                              view.remaining_s < 10.0 ? red : white, w * 0.45f);
   if (s.target_left_s) {
+    // Under the session's time, at the side: the middle of the view is the figure's.
     char text[64];
-    std::snprintf(text, sizeof text, "Target: %.0f s", std::ceil(*s.target_left_s));
-    bigText("##patient_target", text, info_px, ImVec2(w * 0.5f, score.w + margin), ImVec2(0.5f, 0.0f),
-            *s.target_left_s < 3.0 ? red : gold, w * 0.5f);
+    std::snprintf(text, sizeof text, "This target: %.0f s", std::ceil(*s.target_left_s));
+    bigText("##patient_target", text, info_px, ImVec2(w - margin, time.w + margin), ImVec2(1.0f, 0.0f),
+            *s.target_left_s < 3.0 ? red : gold, w * 0.45f);
   }
 
   if (!s.confirmation.empty()) {
