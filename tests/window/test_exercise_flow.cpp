@@ -5,12 +5,24 @@
 // and the folder the report files were written to.
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <thread>
 
 #include "window_test_support.hpp"
 
 namespace armtracker::test {
+namespace {
+
+// ARMTRACKER_WINDOW_SHOTS=DIR keeps the screenshots (the test's folder is removed at its end).
+void keep(const std::filesystem::path& shot) {
+  if (const char* dir = std::getenv("ARMTRACKER_WINDOW_SHOTS")) {
+    std::filesystem::create_directories(dir);
+    std::filesystem::copy_file(shot, std::filesystem::path(dir) / shot.filename(), std::filesystem::copy_options::overwrite_existing);
+  }
+}
+
+}  // namespace
 
 TEST_CASE("window: the Exercise tab starts reach level 1, the patient view counts down over the view, Stop writes the report") {
   SKIP_WITHOUT_WINDOW_TOOLS();
@@ -45,6 +57,7 @@ TEST_CASE("window: the Exercise tab starts reach level 1, the patient view count
   CHECK(instruction[0] >= 0.0);
   CHECK(instruction[2] <= 1600.0);
   const auto shot = w.screenshot("patient-view.png");
+  keep(shot);
   // White text on the dark box where the instruction is drawn.
   const Rgb box = RealWindow::meanColour(shot, static_cast<int>(instruction[0]), static_cast<int>(instruction[1]),
                                          static_cast<int>(instruction[2] - instruction[0]),
@@ -68,6 +81,7 @@ TEST_CASE("window: the Exercise tab starts reach level 1, the patient view count
   w.key("p");
   CHECK(w.waitFor([](const nlohmann::json& p) { return p["texts"].value("view.width", 1600.0) < 1600.0; }, 5.0));
   CHECK(w.text("exercise.shown") == "yes");  // the patient's view stays, over the narrower view
+  keep(w.screenshot("patient-view-panels.png"));
   w.click("Stop exercise");
   REQUIRE(w.waitForText("exercise.complete", "yes", 10.0));
   CHECK(w.text("exercise.phase") == "complete");
@@ -86,7 +100,7 @@ TEST_CASE("window: the Exercise tab starts reach level 1, the patient view count
   }
   const auto card = w.item("patient complete");
   CHECK(card[2] <= w.number("view.width") + 1.0);  // over the view, never the panels
-  w.screenshot("complete.png");
+  keep(w.screenshot("complete.png"));
   CHECK(w.close() == 0);
 }
 
