@@ -2,7 +2,8 @@
 // recording (--replay) or the tracker's serial port (--device); all go through the same
 // pipeline (filter + kinematics on the worker thread). With no display the same run renders
 // headless and writes a contact sheet. The ImGui panels (calibration, tuning, device,
-// recording) are docked at the right edge in both; --no-panels leaves them out.
+// recording, exercise) are docked at the right edge in both; --no-panels leaves them out.
+// --exercise starts the session the Exercise tab starts.
 #include <algorithm>
 #include <cstdio>
 #include <memory>
@@ -21,7 +22,6 @@
 #include "device_options.hpp"
 #include "exercise_options.hpp"
 #include "live_outputs.hpp"
-#include "armtracker/exercise_report/report.hpp"
 #include "armtracker/stream/udp_sender.hpp"
 #include "armtracker/ui/viewer_session.hpp"
 
@@ -32,7 +32,7 @@ int runView(const std::vector<std::string>& words) {
   value_options.insert(value_options.end(), kViewValueOptions.begin(), kViewValueOptions.end());
   value_options.insert(value_options.end(), {"--device", "--replay", "--speed", "--motion", "--motion-speed", "--seed",
                                              "--seconds", "--frames", "--out", "--udp", "--vmc", "--vmc-mode", "--vmc-rate",
-                                             "--record", "--exercise", "--report", "--impairment"});
+                                             "--record", "--exercise", "--report", "--impairment", "--exercise-seconds"});
   value_options.insert(value_options.end(), kDeviceOptions.begin(), kDeviceOptions.end());
   value_options.insert(value_options.end(), kExerciseOptions.begin(), kExerciseOptions.end());
   std::vector<std::string> flag_options = kViewFlagOptions;
@@ -123,10 +123,19 @@ int runView(const std::vector<std::string>& words) {
   } else if (args.has("--vmc-mode") || args.has("--vmc-rate")) {
     throw UsageError("--vmc-mode and --vmc-rate go with --vmc HOST:PORT");
   }
+  // An exercise starts as the Exercise tab starts one (ViewerSession), once the source runs.
+  std::optional<ui::ExerciseRequest> exercise_request;
   if (const auto name = args.value("--exercise")) {
-    const exercise::ExerciseConfig config = exerciseConfigFromArgs(args, *name, params.geometry);
-    outputs_params.exercise = std::make_shared<exercise::SharedExerciseSession>(config);
-    run.exercise = outputs_params.exercise;
+    ui::ExerciseRequest r;
+    r.config = exerciseConfigFromArgs(args, *name, params.geometry);
+    r.duration_s = args.number("--exercise-seconds", 3600.0);
+    if (!(r.duration_s >= 5.0 && r.duration_s <= 3600.0)) throw UsageError("--exercise-seconds: expected 5 .. 3600");
+    const exercise_report::ReportInfo who = reportInfoFromArgs(args, "live session");
+    r.patient_id = who.patient_id;
+    r.patient_name = who.patient_name;
+    r.report_folder = args.value("--report").value_or("");  // none unless asked for, as before the tab
+    r.report_in_subfolder = false;
+    exercise_request = r;
     if (args.has("--simulate-patient")) {
       // The simulator's free motion becomes a patient doing this exercise, paced by the same
       // scorer's logic on its own arm (sim/patient.hpp).
@@ -137,9 +146,9 @@ int runView(const std::vector<std::string>& words) {
       if (!(sim.patient.impairment >= 0.0 && sim.patient.impairment <= 1.0)) {
         throw UsageError("--impairment: expected a number in [0, 1] (0 = unimpaired)");
       }
-      sim.patient.seed = config.seed;
+      sim.patient.seed = r.config.seed;
       sim.patient.session_start_s = params.tpose_alignment_s;
-      sim.patient_exercise = config;
+      sim.patient_exercise = r.config;
       asUsage([&] {
         sim.validate();
         return 0;
@@ -149,10 +158,10 @@ int runView(const std::vector<std::string>& words) {
     }
   } else if (args.has("--report") || args.has("--level") || args.has("--movement") || args.has("--shape") ||
              args.has("--simulate-patient") || args.has("--impairment") || args.has("--patient") ||
-             args.has("--patient-name")) {
+             args.has("--patient-name") || args.has("--exercise-seconds")) {
     throw UsageError(
-        "--report, --level, --movement, --shape, --simulate-patient, --impairment, --patient and --patient-name go with "
-        "--exercise NAME");
+        "--report, --level, --movement, --shape, --exercise-seconds, --simulate-patient, --impairment, --patient and "
+        "--patient-name go with --exercise NAME");
   }
   LiveOutputs outputs(outputs_params);
   // The session starts on the source the options name; the device panel can switch it.
@@ -178,6 +187,16 @@ int runView(const std::vector<std::string>& words) {
       throw UsageError("--record: " + session.views().recording.status);
     }
   }
+  if (exercise_request) {
+    ui::PanelEdits edits;
+    edits.exercise.start = *exercise_request;
+    session.apply(edits);
+    const ui::ExerciseView& started = session.views().exercise;
+    if (started.phase != ui::ExercisePhase::kRunning) {
+      session.disconnect();
+      throw UsageError("--exercise: " + started.status);
+    }
+  }
   const FrameStats stats = headless ? runViewerHeadless(session, params, options, run) : runViewerWindow(session, params, options, run);
   printFrameStats(stats, session.connected() ? session.pipeline().stats() : pipeline::PipelineStats{});
   if (args.has("--record")) {
@@ -185,17 +204,23 @@ int runView(const std::vector<std::string>& words) {
     edits.recording.stop_recording = true;
     session.apply(edits);
   }
-  session.disconnect();  // the worker stops before the outputs it feeds
-  if (const std::string line = outputs.summary(); !line.empty()) std::fprintf(stderr, "%s\n", line.c_str());
-  if (run.exercise) {
-    const exercise::ExerciseSession scored = run.exercise->snapshot();
-    std::fprintf(stderr, "exercise: %zu samples scored\n", scored.samples().size());
-    if (const auto report = args.value("--report")) {
-      exercise_report::writeReport(*report, scored, reportInfoFromArgs(args, "live session"));
-      std::fprintf(stderr, "exercise report -> %s/report.html, report.pdf, summary.json, samples.csv, plot.png\n",
-                   report->c_str());
+  {  // an exercise still running when the window closes ends as Stop ends it
+    ui::PanelEdits edits;
+    edits.exercise.stop = true;
+    session.apply(edits);
+    const ui::ExerciseView& ended = session.views().exercise;
+    if (ended.summary) {
+      std::fprintf(stderr, "exercise: %d samples scored, score %d / %d\n", ended.summary->samples, ended.progress.score,
+                   ended.progress.max_score);
+      if (ended.status_is_error) std::fprintf(stderr, "exercise: %s\n", ended.status.c_str());
+      if (!ended.report_dir.empty()) {
+        std::fprintf(stderr, "exercise report -> %s/report.html, report.pdf, summary.json, samples.csv, plot.png\n",
+                     ended.report_dir.c_str());
+      }
     }
   }
+  session.disconnect();  // the worker stops before the outputs it feeds
+  if (const std::string line = outputs.summary(); !line.empty()) std::fprintf(stderr, "%s\n", line.c_str());
   return 0;
 }
 
