@@ -1,6 +1,9 @@
 // armtracker exercise reach|rom|path: scores a recording with one rehabilitation exercise
 // (tracker/exercise) without a window and writes the session report (engine/exercise_report).
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -8,11 +11,13 @@
 #include "armtracker/conventions.hpp"
 #include "armtracker/exercise/session.hpp"
 #include "armtracker/exercise_report/report.hpp"
+#include "armtracker/history/history.hpp"
 #include "armtracker/io/arm_recording.hpp"
 #include "armtracker/tracking/arm_tracking.hpp"
 #include "cli_args.hpp"
 #include "commands.hpp"
 #include "exercise_options.hpp"
+#include "history_options.hpp"
 #include "tracking_options.hpp"
 
 namespace armtracker::cli {
@@ -53,6 +58,7 @@ void printSummary(const exercise::ExerciseSummary& s) {
 int runExercise(const std::vector<std::string>& words) {
   std::vector<std::string> options = kTrackingOptions;
   options.insert(options.end(), kExerciseOptions.begin(), kExerciseOptions.end());
+  options.insert(options.end(), kHistoryOptions.begin(), kHistoryOptions.end());
   options.insert(options.end(), {"--replay", "--report"});
   const Args args(words, options, {});
   if (args.helpRequested()) {
@@ -64,6 +70,11 @@ int runExercise(const std::vector<std::string>& words) {
   const exercise::ExerciseConfig config = exerciseConfigFromArgs(args, args.positional()[0], tracking.geometry);
   const std::string in = args.required("--replay");
   const std::string report_dir = args.required("--report");
+  const std::optional<std::string> patient = patientFromArgs(args);
+  // Opened (made, migrated, or refused) before any tracking, so that a database that cannot
+  // be used stops the run before a report is written that no session row would point to.
+  std::optional<history::HistoryDb> db;
+  if (patient) db.emplace(historyFileFromArgs(args));
   exercise::ExerciseSession session(config);
 
   const io::ArmRecording recording = io::readArmRecording(in);
@@ -84,7 +95,8 @@ int runExercise(const std::vector<std::string>& words) {
     throw UsageError(in + ": no sample after the " + std::to_string(tracking.tpose_alignment_s) +
                      " s T-pose window, nothing to score");
   }
-  printSummary(session.summary());
+  const exercise::ExerciseSummary summary = session.summary();
+  printSummary(summary);
   try {
     exercise_report::writeReport(report_dir, session);
   } catch (const exercise_report::ReportError& e) {
@@ -93,6 +105,13 @@ int runExercise(const std::vector<std::string>& words) {
   }
   std::fprintf(stderr, "%s: %zu samples scored -> %s/summary.json, samples.csv, plot.png\n", in.c_str(),
                session.samples().size(), report_dir.c_str());
+  if (db) {
+    const std::int64_t id = db->addSession(history::sessionRecord(
+        *patient, history::utcTimestamp(std::chrono::system_clock::now()), summary,
+        std::filesystem::absolute(report_dir).string()));
+    std::fprintf(stderr, "session %lld of patient %s recorded in %s\n", static_cast<long long>(id), patient->c_str(),
+                 db->file().c_str());
+  }
   return 0;
 }
 

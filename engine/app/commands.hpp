@@ -31,6 +31,7 @@ int runMakeModel(const std::vector<std::string>& words);
 int runVirtualDevice(const std::vector<std::string>& words);
 int runExport(const std::vector<std::string>& words);
 int runExercise(const std::vector<std::string>& words);
+int runHistory(const std::vector<std::string>& words);
 
 class Args;
 int runBenchArm(const Args& args);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "armtracker/assets/asset_error.hpp"
+#include "armtracker/history/sqlite.hpp"
 #include "armtracker/io/csv_table.hpp"
 #include "cli_args.hpp"
 #include "commands.hpp"
@@ -185,7 +186,8 @@ const std::vector<Command>& commands() {
       {"exercise", "score a recording with a rehabilitation exercise (reach, rom, path) and write a report",
        "usage: armtracker exercise reach|rom|path --replay REC.csv --report DIR [--level 1|2|3] [--seed N]\n"
        "                           [--movement shoulder_flexion|shoulder_abduction|elbow_flexion] (rom)\n"
-       "                           [--shape circle|figure_eight|line] (path) [track's options]\n"
+       "                           [--shape circle|figure_eight|line] (path) [--patient ID [--db FILE]]\n"
+       "                           [track's options]\n"
        "\n"
        "Tracks the recording (as track does) and runs one exercise over the samples after the T-pose\n"
        "window, without a window: reach (seeded targets in the reachable workspace, touched by holding\n"
@@ -194,8 +196,23 @@ const std::vector<Command>& commands() {
        "--movement, default shoulder_flexion) or path (trace a path scaled to the reach, default circle;\n"
        "deviation RMS/max, laps). Prints the summary and writes DIR/summary.json, DIR/samples.csv and\n"
        "DIR/plot.png. Defaults: level 1, seed 1.\n"
+       "--patient ID records the session (time, exercise, parameters, summary, the report's directory)\n"
+       "in the history database --db FILE (default $XDG_DATA_HOME/armtracker/history.sqlite, else\n"
+       "~/.local/share/armtracker/history.sqlite); `armtracker history` lists them. A database that\n"
+       "cannot be used (not SQLite, a newer schema) stops the run before the report, exit status 2.\n"
        "\n",
        runExercise},
+      {"history", "a patient's recorded exercise sessions, and their trends as an HTML page",
+       "usage: armtracker history --patient ID [--db FILE] [--out DIR]\n"
+       "\n"
+       "Prints one line per session that `armtracker exercise --patient ID` recorded, oldest first:\n"
+       "time (UTC), exercise, level, duration, score, the shoulder flexion, abduction and elbow\n"
+       "flexion maxima, and the reach times, repetitions or path deviation. --out DIR writes\n"
+       "DIR/progress.html, a self-contained page with line charts of the range-of-motion maxima, reach\n"
+       "times and scores across the sessions. --db as for exercise (the file must exist); a database\n"
+       "of schema version 1 is migrated, one newer than this armtracker knows is refused (exit 2).\n"
+       "\n",
+       runHistory},
   };
   return table;
 }
@@ -239,6 +256,9 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "armtracker %s: %s\n", command.name, e.what());
       return 2;
     } catch (const armtracker::assets::AssetError& e) {  // a model file that cannot be used
+      std::fprintf(stderr, "armtracker %s: %s\n", command.name, e.what());
+      return 2;
+    } catch (const armtracker::history::HistoryError& e) {  // a history database that cannot be used
       std::fprintf(stderr, "armtracker %s: %s\n", command.name, e.what());
       return 2;
     } catch (const std::exception& e) {

@@ -1,0 +1,25 @@
+#include "history_options.hpp"
+
+#include "armtracker/history/history.hpp"
+#include "cli_args.hpp"
+
+namespace armtracker::cli {
+
+const std::vector<std::string> kHistoryOptions = {"--patient", "--db"};
+
+std::optional<std::string> patientFromArgs(const Args& args) {
+  const std::optional<std::string> patient = args.value("--patient");
+  if (!patient) {
+    if (args.has("--db")) throw UsageError("--db goes with --patient");
+    return std::nullopt;
+  }
+  asUsage([&] { history::validatePatientId(*patient); return 0; });
+  return patient;
+}
+
+std::filesystem::path historyFileFromArgs(const Args& args) {
+  const std::optional<std::string> db = args.value("--db");
+  return db ? std::filesystem::path(*db) : history::defaultHistoryPath();
+}
+
+}  // namespace armtracker::cli
