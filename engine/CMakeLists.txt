@@ -7,6 +7,7 @@
 #   view/       the tracked arm as a scene: posed model, trails, gizmo, camera framing
 #   ui/         Dear ImGui panels (calibration, tuning, device, recording) and the viewer session
 #   exercise_report/  rehabilitation exercise reports (JSON, CSV, PNG plot)
+#   history/    the patients' exercise sessions in SQLite, and progress.html drawn from them
 #   app/        the one `armtracker` executable and its subcommands
 file(GLOB ARMTRACKER_ENGINE_PARTS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 set(ARMTRACKER_ENGINE_LIBS "")
