@@ -31,11 +31,37 @@ bool awaitOther(int fd) {
   return ::read(fd, &byte, 1) == 1;
 }
 
-int childStatus(pid_t pid) {
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+// A forked child, killed and reaped if a failing check leaves the test early, so that no
+// process outlives the suite.
+class Child {
+ public:
+  Child() : pid_(::fork()) { REQUIRE(pid_ >= 0); }
+  ~Child() {
+    if (pid_ > 0 && !reaped_) {
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, nullptr, 0);
+    }
+  }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+  bool inChild() const { return pid_ == 0; }
+  pid_t pid() const { return pid_; }
+  // waitpid's status.
+  int wait() {
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+    reaped_ = true;
+    return status;
+  }
+  int exitCode() {
+    const int status = wait();
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+
+ private:
+  pid_t pid_;
+  bool reaped_ = false;
+};
 
 std::string timeOf(int i) {
   char text[32];
@@ -55,9 +81,8 @@ TEST_CASE("history concurrency: a writer commits while another process holds a r
   int to_parent[2], to_child[2];
   REQUIRE(::pipe(to_parent) == 0);
   REQUIRE(::pipe(to_child) == 0);
-  const pid_t pid = ::fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
+  Child child;
+  if (child.inChild()) {
     int code = kChildOk;
     try {
       history::HistoryDb db(file);
@@ -89,7 +114,7 @@ TEST_CASE("history concurrency: a writer commits while another process holds a r
   db.addSession(reachSession("P", timeOf(1), 3));
   const double commit_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   signalOther(to_child[1]);
-  CHECK(childStatus(pid) == kChildOk);
+  CHECK(child.exitCode() == kChildOk);
   CHECK(commit_s < 0.5 * history::Connection::kBusyTimeout_ms / 1000.0);
 }
 
@@ -101,9 +126,8 @@ TEST_CASE("history concurrency: a reader in another process sees whole sessions 
   int ready[2], report[2];
   REQUIRE(::pipe(ready) == 0);
   REQUIRE(::pipe(report) == 0);
-  const pid_t pid = ::fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
+  Child child;
+  if (child.inChild()) {
     int code = kChildTimedOut;
     int partial_reads = 0;  // reads that saw some but not all sessions: the write was under way
     try {
@@ -149,7 +173,7 @@ TEST_CASE("history concurrency: a reader in another process sees whole sessions 
   }
   int partial_reads = 0;
   REQUIRE(::read(report[0], &partial_reads, sizeof partial_reads) == sizeof partial_reads);
-  CHECK(childStatus(pid) == kChildOk);
+  CHECK(child.exitCode() == kChildOk);
   MESSAGE("reads during the writes: ", partial_reads);
   CHECK(partial_reads > 0);
 }
@@ -159,7 +183,7 @@ namespace {
 // Installed in the writer's connection for its last session: after `kRowsBeforeKill` target
 // rows are inserted (inside addSession's transaction) it tells the parent and waits to be
 // killed.
-constexpr int kRowsBeforeKill = 1500;
+constexpr int kRowsBeforeKill = 2800;  // of 3000: many more pages of rows and key than the 10-page cache holds
 int g_kill_fd = -1;
 int g_rows = 0;
 
@@ -178,9 +202,8 @@ TEST_CASE("history concurrency: a writer killed inside its transaction loses onl
   constexpr int kCommitted = 5;
   int to_parent[2];
   REQUIRE(::pipe(to_parent) == 0);
-  const pid_t pid = ::fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
+  Child child;
+  if (child.inChild()) {
     try {
       history::HistoryDb db(file);
       for (int i = 0; i < kCommitted; ++i) db.addSession(reachSession("P", timeOf(i), 4));
@@ -200,9 +223,8 @@ TEST_CASE("history concurrency: a writer killed inside its transaction loses onl
   const auto committed_wal_bytes = std::filesystem::file_size(wal);
   REQUIRE(awaitOther(to_parent[0]));
   const auto killed_wal_bytes = std::filesystem::file_size(wal);
-  REQUIRE(::kill(pid, SIGKILL) == 0);
-  int status = 0;
-  REQUIRE(::waitpid(pid, &status, 0) == pid);
+  REQUIRE(::kill(child.pid(), SIGKILL) == 0);
+  const int status = child.wait();
   REQUIRE(WIFSIGNALED(status));
   CHECK(WTERMSIG(status) == SIGKILL);
   CHECK(killed_wal_bytes > committed_wal_bytes);  // the half-written session reached the disk
