@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "armtracker/assets/asset_error.hpp"
+#include "armtracker/history/sqlite.hpp"
 #include "armtracker/io/csv_table.hpp"
 #include "cli_args.hpp"
 #include "commands.hpp"
@@ -200,7 +201,7 @@ const std::vector<Command>& commands() {
        "usage: armtracker exercise reach|rom|path --replay REC.csv --report DIR [--level 1|2|3] [--seed N]\n"
        "                           [--movement shoulder_flexion|shoulder_abduction|elbow_flexion] (rom)\n"
        "                           [--shape circle|figure_eight|line] (path)\n"
-       "                           [--patient ID] [--patient-name NAME] [track's options]\n"
+       "                           [--patient ID [--db FILE]] [--patient-name NAME] [track's options]\n"
        "\n"
        "Tracks the recording (as track does) and runs one exercise over the samples after the T-pose\n"
        "window, without a window: reach (seeded targets in the reachable workspace, touched by holding\n"
@@ -212,8 +213,23 @@ const std::vector<Command>& commands() {
        "score out of its maximum, charts; prints on A4), DIR/report.pdf (the same on A4 pages),\n"
        "DIR/summary.json, DIR/samples.csv and DIR/plot.png (the charts). --patient and --patient-name\n"
        "are carried into the report as given. Defaults: level 1, seed 1.\n"
+       "--patient ID also records the session (time, exercise, parameters, summary, the report's\n"
+       "directory) in the history database --db FILE (default $XDG_DATA_HOME/armtracker/history.sqlite,\n"
+       "else ~/.local/share/armtracker/history.sqlite); `armtracker history` lists them. A database that\n"
+       "cannot be used (not SQLite, a newer schema) stops the run before the report, exit status 2.\n"
        "\n",
        runExercise},
+      {"history", "a patient's recorded exercise sessions, and their trends as an HTML page",
+       "usage: armtracker history --patient ID [--db FILE] [--out DIR]\n"
+       "\n"
+       "Prints one line per session that `armtracker exercise --patient ID` recorded, oldest first:\n"
+       "time (UTC), exercise, level, duration, score, the shoulder flexion, abduction and elbow\n"
+       "flexion maxima, and the reach times, repetitions or path deviation. --out DIR writes\n"
+       "DIR/progress.html, a self-contained page with line charts of the range-of-motion maxima, reach\n"
+       "times and scores across the sessions. --db as for exercise (the file must exist); a database\n"
+       "of schema version 1 is migrated, one newer than this armtracker knows is refused (exit 2).\n"
+       "\n",
+       runHistory},
   };
   return table;
 }
@@ -257,6 +273,9 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "armtracker %s: %s\n", command.name, e.what());
       return 2;
     } catch (const armtracker::assets::AssetError& e) {  // a model file that cannot be used
+      std::fprintf(stderr, "armtracker %s: %s\n", command.name, e.what());
+      return 2;
+    } catch (const armtracker::history::HistoryError& e) {  // a history database that cannot be used
       std::fprintf(stderr, "armtracker %s: %s\n", command.name, e.what());
       return 2;
     } catch (const std::exception& e) {
