@@ -32,7 +32,8 @@ int runView(const std::vector<std::string>& words) {
   value_options.insert(value_options.end(), kViewValueOptions.begin(), kViewValueOptions.end());
   value_options.insert(value_options.end(), {"--device", "--replay", "--speed", "--motion", "--motion-speed", "--seed",
                                              "--seconds", "--frames", "--out", "--udp", "--vmc", "--vmc-mode", "--vmc-rate",
-                                             "--record", "--exercise", "--report", "--impairment", "--exercise-seconds"});
+                                             "--record", "--exercise", "--report", "--impairment", "--exercise-seconds",
+                                             "--db"});
   value_options.insert(value_options.end(), kDeviceOptions.begin(), kDeviceOptions.end());
   value_options.insert(value_options.end(), kExerciseOptions.begin(), kExerciseOptions.end());
   std::vector<std::string> flag_options = kViewFlagOptions;
@@ -166,6 +167,7 @@ int runView(const std::vector<std::string>& words) {
   LiveOutputs outputs(outputs_params);
   // The session starts on the source the options name; the device panel can switch it.
   ui::ViewerSession session(pipeline_params, sim, outputs.hooks());
+  if (const auto db = args.value("--db")) session.setHistoryFile(*db);
   ui::SourceRequest request;
   if (const auto device = args.value("--device")) {
     request = {ui::SourceKind::kSerial, *device, deviceSourceFromArgs(args, *device)};

@@ -1,5 +1,7 @@
 #include "history_options.hpp"
 
+#include <stdexcept>
+
 #include "armtracker/history/history.hpp"
 #include "cli_args.hpp"
 
@@ -13,7 +15,11 @@ std::optional<std::string> patientFromArgs(const Args& args) {
     if (args.has("--db")) throw UsageError("--db goes with --patient");
     return std::nullopt;
   }
-  asUsage([&] { history::validatePatientId(*patient); return 0; });
+  try {
+    history::validatePatientId(*patient);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--patient: ") + e.what());
+  }
   return patient;
 }
 

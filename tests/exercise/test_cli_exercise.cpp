@@ -73,7 +73,7 @@ TEST_CASE("cli exercise: bad input gives a clear message and exit 2") {
       {"exercise rom --replay " + rec, "--report"},
       {"exercise --replay " + rec + report, "exercise needs one exercise name"},
       {"exercise rom --replay " + dir.write("bad.csv", "t,gyr_x\n0,abc\n").string() + report, "bad.csv"},
-      {"exercise rom --patient ' ' --replay " + rec + report, "--patient: expected a non-blank value, got ' '"},
+      {"exercise rom --patient ' ' --replay " + rec + report, "--patient: patient ID ' ': expected 1 to 64 of A-Z a-z 0-9 . _ -"},
       {"exercise rom --patient-name '' --replay " + rec + report, "--patient-name: expected a non-blank value, got ''"},
   };
   for (const Case& c : cases) {
@@ -87,5 +87,5 @@ TEST_CASE("cli exercise: bad input gives a clear message and exit 2") {
   const auto help = run("exercise --help");
   CHECK(help.status == 0);
   CHECK(contains(help.output, "usage: armtracker exercise reach|rom|path"));
-  CHECK(contains(help.output, "[--patient ID] [--patient-name NAME]"));
+  CHECK(contains(help.output, "[--patient ID [--db FILE]] [--patient-name NAME]"));
 }

@@ -62,6 +62,8 @@ TEST_CASE("exercise tab: Start runs the chosen exercise on the tracked arm, Paus
   const auto file = exerciseRecording();
   const auto reports = freshDir("ui-test-exercise-reports");
   ui::ViewerSession session(leftArm(), pipeline::SimulatorSourceParams{});
+  const std::filesystem::path history_file = reports / "history.sqlite";
+  session.setHistoryFile(history_file);
   session.connect({ui::SourceKind::kReplay, file.string()}, true);
   session.setReplaySpeed(4.0);
   CHECK(session.views().exercise.phase == ui::ExercisePhase::kIdle);
@@ -71,6 +73,7 @@ TEST_CASE("exercise tab: Start runs the chosen exercise on the tracked arm, Paus
   tab.level = 1;  // level 2
   tab.duration_s = 600;
   std::snprintf(tab.patient_name, sizeof tab.patient_name, "Ann Lee");
+  std::snprintf(tab.patient_id, sizeof tab.patient_id, "AL-01");
   std::snprintf(tab.report_folder, sizeof tab.report_folder, "%s", reports.string().c_str());
   ui::PanelEdits start;
   start.exercise.start = ui::exerciseRequest(tab);
@@ -117,7 +120,7 @@ TEST_CASE("exercise tab: Start runs the chosen exercise on the tracked arm, Paus
   CHECK(done.overlay.markers.empty());  // nothing left in the scene
   const std::filesystem::path dir = done.report_dir;
   CHECK(dir.parent_path() == reports);
-  CHECK(dir.filename().string().rfind("Ann_Lee-reach-", 0) == 0);
+  CHECK(dir.filename().string().rfind("AL-01-reach-", 0) == 0);
   CHECK(done.status.find(dir.string()) != std::string::npos);
   for (const char* name : {"report.html", "report.pdf", "summary.json", "samples.csv", "plot.png"}) {
     INFO(name);
@@ -125,7 +128,14 @@ TEST_CASE("exercise tab: Start runs the chosen exercise on the tracked arm, Paus
   }
   const nlohmann::json summary = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
   CHECK(summary["patient"]["name"] == "Ann Lee");
-  CHECK(summary["patient"]["id"].is_null());
+  CHECK(summary["patient"]["id"] == "AL-01");
+  // The session is in AL-01's history, which the tab lists once its patient is AL-01.
+  CHECK(done.status.find("recorded in AL-01's history") != std::string::npos);
+  session.panelStates().exercise = tab;
+  const ui::ExerciseView& listed = session.views().exercise;
+  REQUIRE(listed.history.size() == 1);
+  CHECK(listed.history[0].find("reach") != std::string::npos);
+  CHECK(listed.history_file == history_file.string());
   CHECK(summary["side"] == "left");
   CHECK(summary["upper_arm_m"] == 0.31);
   CHECK(summary["level"] == 2);

@@ -27,7 +27,8 @@ void keep(const std::filesystem::path& shot) {
 TEST_CASE("window: the Exercise tab starts reach level 1, the patient view counts down over the view, Stop writes the report") {
   SKIP_WITHOUT_WINDOW_TOOLS();
   TempDir dir;
-  RealWindow w(dir / "", "--seconds 240");
+  const std::filesystem::path db = dir / "history.sqlite";  // never the user's own history
+  RealWindow w(dir / "", "--seconds 240 --db " + db.string());
   INFO(w.log());
   w.click("Exercise");
   REQUIRE(w.waitForText("tab", "Exercise", 5.0));
@@ -40,6 +41,7 @@ TEST_CASE("window: the Exercise tab starts reach level 1, the patient view count
   w.click("level: 1");
   w.typeInto("duration [s]", "40");
   w.typeInto("patient id", "p-017");
+  CHECK(w.waitForText("exercise.history", "no sessions yet", 5.0));
   const std::filesystem::path reports = dir / "reports";
   w.typeInto("report folder", reports.string());
   w.click("Start exercise");
@@ -98,6 +100,11 @@ TEST_CASE("window: the Exercise tab starts reach level 1, the patient view count
     INFO(name);
     CHECK(std::filesystem::exists(folder / name));
   }
+  // The session went into p-017's history, which the tab now lists.
+  CHECK(w.text("exercise.status").find("recorded in p-017's history") != std::string::npos);
+  CHECK(std::filesystem::exists(db));
+  CHECK(w.waitForText("exercise.history", "reach", 5.0));
+  CHECK(w.text("exercise.history").find("no sessions yet") == std::string::npos);
   const auto card = w.item("patient complete");
   CHECK(card[2] <= w.number("view.width") + 1.0);  // over the view, never the panels
   keep(w.screenshot("complete.png"));

@@ -139,6 +139,17 @@ void drawExercisePanel(const ExerciseView& view, ExerciseEdits& edits, ExerciseP
   probe::text("exercise.phase", exercisePhaseName(view.phase));
   probe::text("exercise.status", view.status);
   probe::text("exercise.error", view.status_is_error ? "yes" : "no");
+  // The chosen patient's last sessions, from the history the sessions go into.
+  if (!view.history.empty()) {
+    ImGui::Separator();
+    ImGui::Text("Last sessions of %s (newest first):", state.patient_id);
+    std::string lines;
+    for (const std::string& line : view.history) {
+      ImGui::TextWrapped("%s", line.c_str());
+      lines += line + "\n";
+    }
+    probe::text("exercise.history", lines);
+  }
 }
 
 }  // namespace armtracker::ui

@@ -12,6 +12,7 @@
 
 #include "armtracker/device/serial_port.hpp"
 #include "armtracker/exercise_report/report.hpp"
+#include "armtracker/history/history.hpp"
 #include "armtracker/math/so3.hpp"
 #include "armtracker/pipeline/device_source.hpp"
 #include "armtracker/ui/config_store.hpp"
@@ -53,6 +54,11 @@ ViewerSession::ViewerSession(pipeline::PipelineParams params, pipeline::Simulato
       recorder_(std::move(recorder)),
       config_(params_.tracking.filters),
       ports_(portNames()) {
+  try {
+    history_file_ = history::defaultHistoryPath();
+  } catch (const std::exception&) {
+    // No XDG_DATA_HOME or HOME: a session with a patient id says so when it is recorded.
+  }
   // Every published state goes to the recorder's hook and to the exercise in the slot, if any.
   params_.on_state = [on_state = recorder_.on_state, slot = exercise_slot_](const pipeline::ArmState& state,
                                                                              const pipeline::RawSample& sample) {
@@ -296,6 +302,9 @@ const PanelViews& ViewerSession::views() {
     x.progress = {};
     x.gauges.clear();
   }
+  refreshHistory();
+  x.history = history_lines_;
+  x.history_file = history_file_.string();
   x.elapsed_s = std::isfinite(x.progress.t_s) ? x.progress.t_s - x.progress.start_t_s : 0.0;
   x.remaining_s = std::max(0.0, exercise_request_.duration_s - x.elapsed_s);
 
@@ -429,6 +438,7 @@ void ViewerSession::startExercise(const ExerciseRequest& request) {
     if (!(r.duration_s >= 5.0 && r.duration_s <= 3600.0)) {
       throw std::invalid_argument("duration = " + std::to_string(r.duration_s) + " s, expected a value in [5, 3600]");
     }
+    if (!r.patient_id.empty()) history::validatePatientId(r.patient_id);  // before the session, not at its end
     session = std::make_shared<exercise::SharedExerciseSession>(r.config);  // validates; places the targets
     if (!r.report_folder.empty()) {
       // Made now, so a folder that cannot be made is said at once, not after the session.
@@ -491,6 +501,7 @@ void ViewerSession::stopExercise() {
   std::snprintf(text, sizeof text, "complete: score %d / %d, %d samples", exercise_->progress().score, exercise_->progress().max_score,
                 exercise_summary_->samples);
   exercise_status_ = text;
+  recordInHistory();
   if (exercise_report_dir_.empty()) return;
   try {
     exercise_report::ReportInfo info;
@@ -504,6 +515,49 @@ void ViewerSession::stopExercise() {
   } catch (const std::exception& e) {
     exercise_status_ = std::string("report not written: ") + e.what();
     exercise_failed_ = true;
+  }
+}
+
+void ViewerSession::setHistoryFile(std::filesystem::path file) {
+  history_file_ = std::move(file);
+  ++history_changes_;
+}
+
+// A session with a patient id goes into the patient's history, whether or not a report was
+// written (its folder is recorded when there is one).
+void ViewerSession::recordInHistory() {
+  if (exercise_request_.patient_id.empty() || !exercise_summary_) return;
+  try {
+    history::HistoryDb db(history_file_);
+    const std::string report = exercise_report_dir_.empty() ? "" : std::filesystem::absolute(exercise_report_dir_).string();
+    db.addSession(history::sessionRecord(exercise_request_.patient_id, history::utcTimestamp(std::chrono::system_clock::now()),
+                                         *exercise_summary_, report));
+    exercise_status_ += "; recorded in " + exercise_request_.patient_id + "'s history";
+  } catch (const std::exception& e) {
+    exercise_status_ += std::string("; NOT recorded in the history: ") + e.what();
+    exercise_failed_ = true;
+  }
+  ++history_changes_;
+}
+
+void ViewerSession::refreshHistory() {
+  const std::string patient = panel_states_.exercise.patient_id;
+  if (patient == history_patient_ && history_read_ == history_changes_) return;
+  history_patient_ = patient;
+  history_read_ = history_changes_;
+  history_lines_.clear();
+  if (patient.empty()) return;
+  try {
+    history::validatePatientId(patient);
+    if (!std::filesystem::exists(history_file_)) {
+      history_lines_.push_back("no sessions yet (" + history_file_.string() + ")");
+      return;
+    }
+    history::HistoryDb db(history_file_, history::Connection::Open::kExisting);
+    for (const history::SessionRecord& s : db.lastSessions(patient, 5)) history_lines_.push_back(history::sessionLine(s));
+    if (history_lines_.empty()) history_lines_.push_back("no sessions yet");
+  } catch (const std::exception& e) {
+    history_lines_.push_back(std::string("history: ") + e.what());
   }
 }
 

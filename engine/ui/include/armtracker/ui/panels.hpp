@@ -186,6 +186,11 @@ struct ExerciseView {
   std::string report_dir;                  // complete: where the report was written, "" if none
   std::string status;                      // the last start / stop result
   bool status_is_error = false;            // ... and it failed: drawn in red
+  // The tab's patient's last sessions in the history database (history/history.hpp), newest
+  // first, one line each; or the one line that says why they cannot be read. Empty without a
+  // patient id.
+  std::vector<std::string> history;
+  std::string history_file;                // where a session with a patient id is recorded
 };
 struct ExerciseEdits {
   std::optional<ExerciseRequest> start;

@@ -6,6 +6,7 @@
 // after presenting: the panels never touch the pipeline themselves (docs/conventions.md,
 // "Panels and the frame loop").
 #include <atomic>
+#include <filesystem>
 #include <functional>
 #include <future>
 #include <memory>
@@ -68,6 +69,9 @@ class ViewerSession {
   // The running pipeline; connected() must be true.
   pipeline::Pipeline& pipeline() { return *pipeline_; }
   void setReplaySpeed(double speed) { replay_control_->setSpeed(speed); }
+  // The history database a session with a patient id is recorded in (`view --db FILE`);
+  // default history::defaultHistoryPath().
+  void setHistoryFile(std::filesystem::path file);
   // What the simulator's person is asked to do and does (set from the wizard in views()).
   const pipeline::SimulatedPersonControl& simulatedPerson() const { return *person_control_; }
 
@@ -91,6 +95,8 @@ class ViewerSession {
   void stopExercise();
   void submit(const FilterConfig& config);
   void stopVirtualDevice();
+  void recordInHistory();
+  void refreshHistory();
 
   pipeline::PipelineParams params_;
   pipeline::SimulatorSourceParams simulator_;
@@ -132,6 +138,12 @@ class ViewerSession {
   std::optional<exercise::ExerciseSummary> exercise_summary_;
   std::string exercise_status_;
   bool exercise_failed_ = false;
+  // The patients' history (history/history.hpp): where sessions are recorded, and the tab's
+  // patient's last ones, read again when the patient or the history changes.
+  std::filesystem::path history_file_;
+  std::string history_patient_;
+  std::uint64_t history_changes_ = 0, history_read_ = ~std::uint64_t{0};
+  std::vector<std::string> history_lines_;
 
   std::vector<std::string> ports_;
   std::vector<pipeline::FilterDiagnosticsSample> diagnostics_;
