@@ -84,12 +84,11 @@ int runExercise(const std::vector<std::string>& words) {
   if (recording.elbow_rad.empty() && recording.pot_raw.empty()) {
     throw UsageError(in + ": no elbow_deg or pot_raw column, so no elbow angle to track");
   }
-  const ArmTrack track = trackRecording(recording, tracking);
-  // The still T-pose window defines G and is not part of the exercise, as in the live
-  // pipeline (TrackingStatus::kInitialising).
-  const double start_s = track.t_s.front() + (tracking.init == InitMode::kTPose ? tracking.tpose_alignment_s : 0.0);
-  for (std::size_t i = 0; i < track.t_s.size() && !session.finished(); ++i) {
-    if (track.t_s[i] < start_s) continue;
+  const ArmTrack track = trackRecordingFile(recording, tracking, in);
+  // The still T-pose window defines G and is not part of the exercise, nor is what came before
+  // it, as in the live pipeline (TrackingStatus::kInitialising): scoring starts at the sample
+  // that fixed G.
+  for (std::size_t i = track.reference_index; i < track.t_s.size() && !session.finished(); ++i) {
     session.update(exercise::ExerciseInput{track.t_s[i], track.q_G_from_upperarm[i], track.elbow_rad[i],
                                            track.elbow_G_m[i], track.wrist_G_m[i]});
   }

@@ -51,7 +51,7 @@ int runExport(const std::vector<std::string>& words) {
   if (recording.samples.size() < 2) {
     throw UsageError(in + ": " + std::to_string(recording.samples.size()) + " samples, expected at least 2");
   }
-  const ArmTrack track = trackRecording(recording, params);
+  const ArmTrack track = trackRecordingFile(recording, params, in);
   const double frame_time_s = fps > 0.0 ? 1.0 / fps : exports::medianSampleInterval_s(track);
   if (format == "bvh") {
     io::writeTextFile(out, exports::bvhText(track, params.geometry, frame_time_s));

@@ -87,7 +87,7 @@ int runScreenshot(const std::vector<std::string>& words) {
     const std::string replay = args.required("--replay");
     const double at_s = args.number("--at", 0.0);
     const io::ArmRecording recording = io::readArmRecording(replay);
-    const auto samples = poseSamples(trackRecording(recording, params));
+    const auto samples = poseSamples(trackRecordingFile(recording, params, replay));
     if (samples.empty() || at_s < samples.front().t_s || at_s > samples.back().t_s) {
       char range[96];
       std::snprintf(range, sizeof range, "%.3f..%.3f s", samples.empty() ? 0.0 : samples.front().t_s,

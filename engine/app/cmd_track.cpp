@@ -142,7 +142,7 @@ int runTrack(const std::vector<std::string>& words) {
   if (recording.elbow_rad.empty() && recording.pot_raw.empty()) {
     throw UsageError(in + ": no elbow_deg or pot_raw column, so no elbow angle to track");
   }
-  const ArmTrack track = trackRecording(recording, params);
+  const ArmTrack track = trackRecordingFile(recording, params, in);
   io::writeArmTrackCsv(out, track);
   std::fprintf(stderr, "%s: %zu samples tracked -> %s\n%s: %s\n", in.c_str(), recording.samples.size(), out.c_str(),
                in.c_str(), leverArmSummary(track).c_str());
@@ -160,7 +160,7 @@ int runEvaluate(const std::vector<std::string>& words) {
   const std::string in = args.positional()[0];
   const io::ArmRecording recording = io::readArmRecording(in);
   if (recording.truth.empty()) throw UsageError(in + ": no truth columns (true_q_w.., true_elbow_x.., ...)");
-  const ArmTrack track = trackRecording(recording, params);
+  const ArmTrack track = trackRecordingFile(recording, params, in);
   const ArmErrors e = armErrors(track, recording);
   std::printf("%s\n", leverArmSummary(track).c_str());
   std::printf(kErrorHeader, "RMSE", "elbow cm", "wrist cm", "upper deg", "angle deg");

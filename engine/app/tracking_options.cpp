@@ -51,4 +51,12 @@ std::string leverArmSummary(const ArmTrack& track) {
   return text;
 }
 
+ArmTrack trackRecordingFile(const io::ArmRecording& recording, const ArmTrackingParams& params, const std::string& path) {
+  try {
+    return trackRecording(recording, params);
+  } catch (const NoTPoseError& e) {
+    throw UsageError(path + ": " + e.what());
+  }
+}
+
 }  // namespace armtracker::cli

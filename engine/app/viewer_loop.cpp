@@ -119,7 +119,8 @@ void drawViewStatus(ui::ViewerSession& session, const pipeline::ArmState& latest
     st = session.pipeline().stats();
     std::optional<double> since_s;
     if (latest.sample_counter > 0) since_s = std::chrono::duration<double>(Clock::now() - latest.arrival_time).count();
-    banner = ui::linkBanner(st.status, since_s, st.source, st.last_error);
+    banner = ui::linkBanner(st.status, since_s, st.source, st.last_error, latest.tpose_status,
+                            latest.upper_arm_elevation_rad);
   }
   if (banner) ui::drawLinkBanner(*banner, view_width, static_cast<float>(height));
   const std::string line = ui::statusLine(st, frame_rate.perSecond(), sampleAgeMs(latest));

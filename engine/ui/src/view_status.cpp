@@ -10,7 +10,8 @@
 namespace armtracker::ui {
 
 std::optional<LinkBanner> linkBanner(pipeline::TrackingStatus status, std::optional<double> seconds_since_sample,
-                                     const std::string& source, const std::string& last_error) {
+                                     const std::string& source, const std::string& last_error,
+                                     calibration::TPoseWindowStatus tpose_status, double upper_arm_elevation_rad) {
   const std::string from = source.empty() ? "" : " from " + source;
   char text[512];
   switch (status) {
@@ -28,8 +29,11 @@ std::optional<LinkBanner> linkBanner(pipeline::TrackingStatus status, std::optio
                             " Reconnect from the Device tab.",
                         true};
     case pipeline::TrackingStatus::kNoData: return LinkBanner{"Waiting for the first sample" + from + "...", false};
-    case pipeline::TrackingStatus::kInitialising:
-      return LinkBanner{"Hold still in the T-pose: the tracker is measuring it.", false};
+    case pipeline::TrackingStatus::kInitialising: {
+      // kOk here is a state published before the tracker said why it waits: the general text.
+      const std::string reason = calibration::tposeWindowReason(tpose_status, upper_arm_elevation_rad);
+      return LinkBanner{reason.empty() ? "Hold still in the T-pose: the tracker is measuring it." : reason, false};
+    }
   }
   return std::nullopt;
 }

@@ -1,6 +1,10 @@
 #include "armtracker/calibration/tpose.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+
+#include "armtracker/filter/param_checks.hpp"
 
 #include "armtracker/filter/initialization.hpp"
 
@@ -68,6 +72,50 @@ TPoseResult estimateTPoseReference(std::span<const ImuSample> samples, std::span
     result.status = TPoseStatus::kOk;
   }
   return result;
+}
+
+void TPoseWindowParams::validate() const {
+  requireInRange("max_arm_tilt_rad", max_arm_tilt_rad, 0.0, kPi / 2.0, /*open_low=*/true);
+}
+
+TPoseWindowCheck checkTPoseWindow(std::span<const ImuSample> samples, const Eigen::Vector3d& upper_arm_axis_sensor,
+                                  const TPoseWindowParams& params) {
+  TPoseWindowCheck check;
+  check.stillness = checkStillness(samples, params.stillness);
+  const Eigen::Vector3d& accel_mps2 = check.stillness.stats.accel_mean_sensor_mps2;
+  if (accel_mps2.norm() > 0.0) {
+    // At rest the accelerometer reads "up"; the bone axis' component along up is the sine of
+    // its elevation above horizontal (0 in a T-pose, −1 for an arm hanging down).
+    const double up_along_axis = std::clamp(accel_mps2.normalized().dot(upper_arm_axis_sensor.normalized()), -1.0, 1.0);
+    check.upper_arm_elevation_rad = std::asin(up_along_axis);
+  }
+  switch (check.stillness.status) {
+    case StillnessStatus::kOk: break;
+    case StillnessStatus::kMotionDetected: check.status = TPoseWindowStatus::kMoving; return check;
+    case StillnessStatus::kInvalidParams:
+    case StillnessStatus::kTooShort: check.status = TPoseWindowStatus::kTooShort; return check;
+  }
+  check.status = std::abs(check.upper_arm_elevation_rad) <= params.max_arm_tilt_rad ? TPoseWindowStatus::kOk
+                                                                                     : TPoseWindowStatus::kNotHorizontal;
+  return check;
+}
+
+std::string tposeWindowReason(TPoseWindowStatus status, double upper_arm_elevation_rad) {
+  char text[160];
+  const double elevation_deg = upper_arm_elevation_rad * kDegPerRad;
+  switch (status) {
+    case TPoseWindowStatus::kOk: return "";
+    case TPoseWindowStatus::kTooShort: return "Hold still in the T-pose: the tracker is measuring it.";
+    case TPoseWindowStatus::kMoving: return "Hold the arm still in the T-pose: it is moving.";
+    case TPoseWindowStatus::kNotHorizontal:
+      if (elevation_deg < 0.0) {
+        std::snprintf(text, sizeof text, "Raise the arm to the side, horizontal (now %.0f° below).", -elevation_deg);
+      } else {
+        std::snprintf(text, sizeof text, "Lower the arm to the side, horizontal (now %.0f° above).", elevation_deg);
+      }
+      return text;
+  }
+  return "";
 }
 
 }  // namespace armtracker::calibration

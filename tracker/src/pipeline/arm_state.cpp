@@ -47,6 +47,8 @@ Words pack(const ArmState& s) {
           word(s.wrist_G_m.x()),
           word(s.wrist_G_m.y()),
           word(s.wrist_G_m.z()),
+          static_cast<std::uint64_t>(s.tpose_status),
+          word(s.upper_arm_elevation_rad),
           word(s.arrival_time),
           word(s.publish_time)};
 }
@@ -61,8 +63,10 @@ ArmState unpack(const Words& w) {
   s.elbow_rad = number(w[11]);
   s.elbow_G_m = Eigen::Vector3d(number(w[12]), number(w[13]), number(w[14]));
   s.wrist_G_m = Eigen::Vector3d(number(w[15]), number(w[16]), number(w[17]));
-  s.arrival_time = timePoint(w[18]);
-  s.publish_time = timePoint(w[19]);
+  s.tpose_status = static_cast<calibration::TPoseWindowStatus>(w[18]);
+  s.upper_arm_elevation_rad = number(w[19]);
+  s.arrival_time = timePoint(w[20]);
+  s.publish_time = timePoint(w[21]);
   return s;
 }
 

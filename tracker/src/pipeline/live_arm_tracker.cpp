@@ -20,16 +20,16 @@ std::unique_ptr<OrientationFilter> makeTrackingFilter(const ArmTrackingParams& p
 LiveArmTracker::LiveArmTracker(const ArmTrackingParams& params) : params_(params) {
   params_.validate();
   filter_ = makeTrackingFilter(params_);
+  if (params_.init == InitMode::kTPose && params_.tpose_alignment_s > 0.0) {
+    search_.emplace(params_.tpose_alignment_s, upperArmAxisSensor(params_.geometry), params_.tpose_check);
+  }
   reset();
 }
 
 void LiveArmTracker::reset() {
   filter_->reset();
-  started_ = false;
   reference_set_ = params_.init != InitMode::kTPose;
-  t0_s_ = 0.0;
-  accel_sum_mps2_.setZero();
-  accel_window_open_ = params_.init == InitMode::kTPose && params_.tpose_alignment_s > 0.0;
+  if (search_) search_->reset();
   m_arm_from_imu_.setIdentity();
   q_imu_tpose_from_enu_.setIdentity();
   elbow_rad_ = 0.0;
@@ -37,27 +37,14 @@ void LiveArmTracker::reset() {
 
 ArmState LiveArmTracker::update(const RawSample& sample) {
   const double t_s = sample.imu.t_s;
-  if (!started_) {
-    t0_s_ = t_s;
-    started_ = true;
-  }
-  // The tilt alignment's mean specific force over the window (trackRecording's
-  // tiltAlignment: samples up to t0 + window, stopping at the first one beyond it).
-  if (accel_window_open_) {
-    if (t_s - t0_s_ > params_.tpose_alignment_s) {
-      accel_window_open_ = false;
-    } else if (sample.imu.accel_sensor_mps2.allFinite()) {
-      accel_sum_mps2_ += sample.imu.accel_sensor_mps2;
-    }
-  }
-  filter_->update(calibratedSample(sample.imu, params_));
+  const ImuSample calibrated = calibratedSample(sample.imu, params_);
+  filter_->update(calibrated);
   const Eigen::Quaterniond q_enu_from_imu = filter_->orientation();
-  if (!reference_set_ && t_s - t0_s_ >= params_.tpose_alignment_s) {
-    // q_G_from_arm(t) = M ⊗ q_tpose⁻¹ ⊗ q_enu_from_imu(t) ⊗ M⁻¹ (tracking/arm_tracking.cpp).
+  if (!reference_set_ && (!search_ || search_->push(calibrated))) {
+    // q_G_from_arm(t) = M ⊗ q_tpose⁻¹ ⊗ q_enu_from_imu(t) ⊗ M⁻¹ (tracking/arm_tracking.cpp),
+    // M from the accepted window's mean specific force, as trackRecording takes it.
     q_imu_tpose_from_enu_ = q_enu_from_imu.conjugate();
-    if (params_.tpose_alignment_s > 0.0 && accel_sum_mps2_.norm() > 0.0) {
-      m_arm_from_imu_ = so3::fromTwoVectors(accel_sum_mps2_.normalized(), Eigen::Vector3d::UnitZ());
-    }
+    if (search_) m_arm_from_imu_ = tiltAlignment(tposeMeans(search_->window()));
     reference_set_ = true;
   }
   if (sample.elbow_rad) {
@@ -76,6 +63,8 @@ ArmState LiveArmTracker::update(const RawSample& sample) {
   } else {
     state.status = TrackingStatus::kInitialising;
     state.q_G_from_upperarm = Eigen::Quaterniond::Identity();
+    state.tpose_status = search_->lastCheck().status;
+    state.upper_arm_elevation_rad = search_->lastCheck().upper_arm_elevation_rad;
   }
   const ArmPose pose = armPose(state.q_G_from_upperarm, elbow_rad_, params_.geometry);
   state.elbow_G_m = pose.elbow_world_m;

@@ -1,6 +1,7 @@
 #include "armtracker/tracking/arm_tracking.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "armtracker/conventions.hpp"
@@ -12,26 +13,17 @@ namespace armtracker {
 void ArmTrackingParams::validate() const {
   geometry.validate();
   requireInRange("tpose_alignment_s", tpose_alignment_s, 0.0, 60.0);
+  tpose_check.validate();
   lever_arm.validate();
   if (!(pot.rad_per_count != 0.0) || !std::isfinite(pot.rad_per_count) || !std::isfinite(pot.offset_counts)) {
     throw std::invalid_argument("pot: the potentiometer calibration is not set (rad_per_count = 0)");
   }
 }
 
-namespace {
-
-// The still T-pose's means: specific force and gyro (its bias), over the window.
-struct TPoseMeans {
-  Eigen::Vector3d accel_mps2 = Eigen::Vector3d::Zero();
-  Eigen::Vector3d gyro_rad_s = Eigen::Vector3d::Zero();
-};
-
-TPoseMeans tposeMeans(const std::vector<ImuSample>& samples, double window_s) {
+TPoseMeans tposeMeans(std::span<const ImuSample> window) {
   TPoseMeans means;
   std::size_t accel_count = 0, gyro_count = 0;
-  const double t0 = samples.empty() ? 0.0 : samples.front().t_s;
-  for (const ImuSample& s : samples) {
-    if (s.t_s - t0 > window_s) break;
+  for (const ImuSample& s : window) {
     if (s.accel_sensor_mps2.allFinite()) {
       means.accel_mps2 += s.accel_sensor_mps2;
       ++accel_count;
@@ -46,12 +38,99 @@ TPoseMeans tposeMeans(const std::vector<ImuSample>& samples, double window_s) {
   return means;
 }
 
-// q_arm_from_imu from the mean specific force of the still T-pose: the rotation that turns
-// the measured "up" onto the arm frame's +z by the shortest arc (the tilt part of the
-// mounting; its part about the vertical is not observable in one still pose).
 Eigen::Quaterniond tiltAlignment(const TPoseMeans& means) {
   if (!(means.accel_mps2.norm() > 0.0)) return Eigen::Quaterniond::Identity();
   return so3::fromTwoVectors(means.accel_mps2.normalized(), Eigen::Vector3d::UnitZ());
+}
+
+Eigen::Vector3d upperArmAxisSensor(const ArmGeometry& geometry) {
+  return geometry.side == ArmSide::kLeft ? Eigen::Vector3d(-1.0, 0.0, 0.0) : Eigen::Vector3d(1.0, 0.0, 0.0);
+}
+
+TPoseWindowSearch::TPoseWindowSearch(double window_s, const Eigen::Vector3d& upper_arm_axis_sensor,
+                                     const calibration::TPoseWindowParams& params)
+    : window_s_(window_s), upper_arm_axis_sensor_(upper_arm_axis_sensor), params_(params) {
+  params_.validate();
+}
+
+void TPoseWindowSearch::reset() {
+  pending_.clear();
+  window_samples_.clear();
+  last_check_ = {};
+  best_check_ = {};
+}
+
+namespace {
+
+// How much a failed check tells a person: held still but not horizontal says the most (raise
+// the arm), then moving; a window too short for the stillness test says nothing.
+int checkRank(const calibration::TPoseWindowCheck& check) {
+  switch (check.status) {
+    case calibration::TPoseWindowStatus::kOk: return 4;
+    case calibration::TPoseWindowStatus::kNotHorizontal: return 3;
+    case calibration::TPoseWindowStatus::kMoving: return 2;
+    case calibration::TPoseWindowStatus::kTooShort: return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+bool TPoseWindowSearch::push(const ImuSample& sample) {
+  pending_.push_back(sample);
+  const double t_s = sample.t_s;
+  // The latest start that still leaves a full window: drop the front while the next sample
+  // would do too.
+  while (pending_.size() >= 2 && t_s - pending_[1].t_s >= window_s_) pending_.pop_front();
+  if (!(t_s - pending_.front().t_s >= window_s_)) return false;
+  window_samples_.clear();
+  const double start_s = pending_.front().t_s;
+  for (const ImuSample& s : pending_) {
+    if (s.t_s - start_s > window_s_) break;
+    window_samples_.push_back(s);
+  }
+  last_check_ = calibration::checkTPoseWindow(window(), upper_arm_axis_sensor_, params_);
+  const int rank = checkRank(last_check_), best_rank = checkRank(best_check_);
+  // Among still windows that are not horizontal, the one closest to horizontal.
+  if (rank > best_rank ||
+      (rank == best_rank && last_check_.status == calibration::TPoseWindowStatus::kNotHorizontal &&
+       std::abs(last_check_.upper_arm_elevation_rad) < std::abs(best_check_.upper_arm_elevation_rad))) {
+    best_check_ = last_check_;
+  }
+  return last_check_.status == calibration::TPoseWindowStatus::kOk;
+}
+
+namespace {
+
+// Why no window passed, for NoTPoseError: what the best window showed and what to do.
+std::string noTPoseReason(const TPoseWindowSearch& search, const ArmTrackingParams& params) {
+  char text[512];
+  const double window_s = params.tpose_alignment_s;
+  const double tilt_deg = params.tpose_check.max_arm_tilt_rad * kDegPerRad;
+  const calibration::TPoseWindowCheck& best = search.bestCheck();
+  const double elevation_deg = best.upper_arm_elevation_rad * kDegPerRad;
+  std::string detail;
+  switch (best.status) {
+    case calibration::TPoseWindowStatus::kNotHorizontal:
+      std::snprintf(text, sizeof text, "the arm was held still, but at best %.0f° %s horizontal", std::abs(elevation_deg),
+                    elevation_deg < 0.0 ? "below" : "above");
+      detail = text;
+      break;
+    case calibration::TPoseWindowStatus::kMoving:
+      std::snprintf(text, sizeof text, "the arm never held still for %.1f s", window_s);
+      detail = text;
+      break;
+    case calibration::TPoseWindowStatus::kTooShort:
+    case calibration::TPoseWindowStatus::kOk:
+      std::snprintf(text, sizeof text, "the recording has no %.1f s window with enough usable samples", window_s);
+      detail = text;
+      break;
+  }
+  std::snprintf(text, sizeof text,
+                "no still T-pose to define G (expected %.1f s with the arm still and the upper arm within %.0f° of "
+                "horizontal): %s; record again starting in a T-pose, or track with --init accmag",
+                window_s, tilt_deg, detail.c_str());
+  return text;
 }
 
 }  // namespace
@@ -78,6 +157,11 @@ ArmTrack trackRecording(const io::ArmRecording& recording, const ArmTrackingPara
   config.setInitMode(InitMode::kAccMag);
   auto filter = makeFilter(params.filter_name, config);
   const bool tpose = params.init == InitMode::kTPose;
+  // With a window, G waits for the first one that is a still T-pose (TPoseWindowSearch); the
+  // filter runs from the first sample all the same, so it has converged by then.
+  const bool align = tpose && params.tpose_alignment_s > 0.0;
+  std::optional<TPoseWindowSearch> search;
+  if (align) search.emplace(params.tpose_alignment_s, upperArmAxisSensor(params.geometry), params.tpose_check);
   const std::size_t n = recording.samples.size();
   std::vector<ImuSample> samples;
   samples.reserve(n);
@@ -86,23 +170,24 @@ ArmTrack trackRecording(const io::ArmRecording& recording, const ArmTrackingPara
   Eigen::Quaterniond q_imu_tpose_from_enu = Eigen::Quaterniond::Identity();
   std::size_t tpose_end = 0;
   bool reference_set = !tpose;
-  const double t0 = n > 0 ? recording.samples.front().t_s : 0.0;
+  // The T-pose's means over its window as the filter saw it (sensor corrections applied), so
+  // the gyro mean is the bias the corrections left.
+  TPoseMeans means;
   for (std::size_t i = 0; i < n; ++i) {
     samples.push_back(calibratedSample(recording.samples[i], params));
     filter->update(samples.back());
     q_enu_from_imu.push_back(filter->orientation());
-    if (!reference_set && (recording.samples[i].t_s - t0 >= params.tpose_alignment_s || i + 1 == n)) {
+    if (!reference_set && (!align || search->push(samples.back()))) {
       q_imu_tpose_from_enu = filter->orientation().conjugate();
       tpose_end = i + 1;
       reference_set = true;
+      if (align) means = tposeMeans(search->window());
     }
   }
-  // The T-pose's means over the samples as the filter saw them (sensor corrections applied),
-  // so the gyro mean is the bias the corrections left.
-  const bool align = tpose && params.tpose_alignment_s > 0.0;
-  const TPoseMeans means = align ? tposeMeans(samples, params.tpose_alignment_s) : TPoseMeans{};
+  if (!reference_set && n > 0) throw NoTPoseError(noTPoseReason(*search, params));
   Eigen::Quaterniond m_arm_from_imu = align ? tiltAlignment(means) : Eigen::Quaterniond::Identity();
   ArmTrack track;
+  track.reference_index = tpose ? (tpose_end > 0 ? tpose_end - 1 : 0) : 0;
   if (align && params.lever_arm_alignment) {
     // The mounting's turn about the vertical, from the motion that followed (lever_arm.hpp).
     track.lever_arm = calibration::fitLeverArm(samples, q_enu_from_imu, tpose_end, means.gyro_rad_s,

@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <optional>
 #include <span>
+#include <string>
 
 #include "armtracker/calibration/gyro_bias.hpp"
 #include "armtracker/conventions.hpp"
@@ -80,6 +81,51 @@ struct TPoseResult {
   std::size_t used_elbow_samples = 0;
   std::size_t rejected_elbow_samples = 0;  // non-finite readings
 };
+
+// Whether a window of samples is a still T-pose, as tracking needs its reference window to be
+// (tracking/arm_tracking.hpp: the first such window of tpose_alignment_s defines G). Without
+// this check a recording that starts with the arm moving, or held still but hanging, gives a
+// G that is no T-pose, and every later pose is wrong by that offset (a 97° reach read as 0°).
+struct TPoseWindowParams {
+  // Motion detection (gyro_bias.hpp): tposeStillnessParams(). Its limits sit well above a
+  // UM7's noise at rest (gyro ~0.1 °/s RMS, accelerometer ~0.02 m/s² RMS at 100 Hz, i.e. 20×
+  // and 7× below the std limits) because a person holding an arm out adds postural sway and
+  // 8–12 Hz tremor (~0.5–1 °/s, ~0.05 m/s²); a deliberate arm motion is far above them.
+  StillnessParams stillness = tposeStillnessParams();
+  // Largest angle of the upper arm's long axis from horizontal, rad. Default 20°: in a T-pose
+  // gravity is perpendicular to the upper arm, so the accelerometer's direction in the sensor
+  // frame is perpendicular to the bone axis; the strap's tilt on the bone (a few degrees) and a
+  // person's T-pose held a little low or high (10–15°) fit in 20°, an arm hanging (−90°) or
+  // half raised (−45°) does not. Range (0, π/2].
+  double max_arm_tilt_rad = 20.0 * kRadPerDeg;
+  // Throws std::invalid_argument naming the field, its value and the valid range.
+  void validate() const;
+};
+
+enum class TPoseWindowStatus {
+  kOk,
+  kTooShort,       // fewer usable samples than the stillness check needs
+  kMoving,         // the arm moved: see TPoseWindowCheck::stillness.motion
+  kNotHorizontal,  // still, but the upper arm is more than max_arm_tilt_rad from horizontal
+};
+
+struct TPoseWindowCheck {
+  TPoseWindowStatus status = TPoseWindowStatus::kTooShort;
+  StillnessResult stillness = {};
+  // The upper arm's long axis above horizontal, rad (negative: below), from the mean specific
+  // force; 0 when there was no usable sample.
+  double upper_arm_elevation_rad = 0.0;
+};
+
+// `samples`: the window, as the filter sees them (sensor corrections applied);
+// `upper_arm_axis_sensor`: the unit vector from shoulder to elbow in the sensor frame as the
+// IMU is mounted (+x on a right arm, −x on a left one, arm_kinematics.hpp).
+TPoseWindowCheck checkTPoseWindow(std::span<const ImuSample> samples, const Eigen::Vector3d& upper_arm_axis_sensor,
+                                  const TPoseWindowParams& params = {});
+
+// The person-facing reason a window is not a still T-pose ("Hold the arm still ...", "Raise
+// the arm to the side, horizontal (now 40° below)."); empty for kOk.
+std::string tposeWindowReason(TPoseWindowStatus status, double upper_arm_elevation_rad);
 
 // `samples`: the IMU during the T-pose; `elbow_angles_rad`: the calibrated elbow angle
 // readings over the same period (potentiometer.hpp), in any number.

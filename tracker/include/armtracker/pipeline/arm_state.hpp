@@ -15,14 +15,17 @@
 #include <cstdint>
 #include <vector>
 
+#include "armtracker/calibration/tpose.hpp"
+
 namespace armtracker::pipeline {
 
 using Clock = std::chrono::steady_clock;
 
 enum class TrackingStatus : std::uint8_t {
   kNoData,        // nothing received yet
-  kInitialising,  // inside the still T-pose window (ArmTrackingParams::tpose_alignment_s):
-                  // the pose shown is the T-pose; G is fixed at the end of the window
+  kInitialising,  // waiting for a still T-pose window (ArmTrackingParams::tpose_alignment_s):
+                  // the pose shown is the T-pose; G is fixed at the end of the first window
+                  // that is one; ArmState::tpose_status says what the last window lacked
   kTracking,      // normal output
   kLinkLost,      // no sample for PipelineParams::link_lost_after: the pose is the last one
   kFailed,        // the worker failed and the supervisor gave up (PipelineStats::last_error)
@@ -43,6 +46,11 @@ struct ArmState {
   double elbow_rad = 0.0;                                // flexion, 0 = straight arm
   Eigen::Vector3d elbow_G_m = Eigen::Vector3d::Zero();   // eq. (5), shoulder at the origin
   Eigen::Vector3d wrist_G_m = Eigen::Vector3d::Zero();   // eq. (6)
+  // With kInitialising: the last T-pose window's check (kTooShort while the window fills,
+  // kMoving, kNotHorizontal), for the viewer's banner (calibration::tposeWindowReason); kOk
+  // otherwise. With kNotHorizontal, the upper arm's elevation above horizontal, rad (< 0 below).
+  calibration::TPoseWindowStatus tpose_status = calibration::TPoseWindowStatus::kOk;
+  double upper_arm_elevation_rad = 0.0;
   // When the sample's last byte reached this process, and when this state was published
   // (steady_clock). The viewer reports now − arrival_time as the sample's age at submit time.
   Clock::time_point arrival_time{};
@@ -52,7 +60,7 @@ struct ArmState {
 // A seqlock holding one ArmState. write() from one thread; read() from any.
 class StateSlot {
  public:
-  static constexpr std::size_t kWords = 20;  // ArmState's fields, one 64-bit word each
+  static constexpr std::size_t kWords = 22;  // ArmState's fields, one 64-bit word each
   void write(const ArmState& state);
   // Copies a consistent state; false if the writer was inside write() on every one of
   // max_attempts tries (the caller keeps its previous copy).

@@ -7,8 +7,11 @@
 // The batch code fixes the reference at the end of the T-pose window and applies it to the
 // window's own samples afterwards; live, those samples are reported as kInitialising with the
 // T-pose itself as the pose (the arm is held still in it), and every later sample is final.
+// Both take the first window that is a still T-pose (TPoseWindowSearch): a run that starts
+// moving, or with the arm hanging, keeps waiting, each state saying why (ArmState::tpose_status).
 #include <Eigen/Geometry>
 #include <memory>
+#include <optional>
 
 #include "armtracker/filter/orientation_filter.hpp"
 #include "armtracker/pipeline/arm_state.hpp"
@@ -41,11 +44,9 @@ class LiveArmTracker {
  private:
   ArmTrackingParams params_;
   std::unique_ptr<OrientationFilter> filter_;
-  bool started_ = false;
   bool reference_set_ = false;
-  double t0_s_ = 0.0;
-  Eigen::Vector3d accel_sum_mps2_ = Eigen::Vector3d::Zero();
-  bool accel_window_open_ = true;
+  // With kTPose and a window (tpose_alignment_s > 0); empty otherwise.
+  std::optional<TPoseWindowSearch> search_;
   Eigen::Quaterniond m_arm_from_imu_ = Eigen::Quaterniond::Identity();
   Eigen::Quaterniond q_imu_tpose_from_enu_ = Eigen::Quaterniond::Identity();
   double elbow_rad_ = 0.0;

@@ -2,14 +2,18 @@
 // Whole-arm tracking from a recording: orientation filter + elbow angle + kinematics
 // (eqs. (5)–(8)) per sample, and the errors against a recording's truth.
 #include <Eigen/Geometry>
+#include <cstddef>
+#include <deque>
+#include <optional>
+#include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <optional>
 
 #include "armtracker/calibration/lever_arm.hpp"
 #include "armtracker/calibration/magnetometer.hpp"
 #include "armtracker/calibration/potentiometer.hpp"
+#include "armtracker/calibration/tpose.hpp"
 #include "armtracker/filter/filter_factory.hpp"
 #include "armtracker/io/arm_recording.hpp"
 #include "armtracker/kinematics/arm_kinematics.hpp"
@@ -26,10 +30,14 @@ struct ArmTrackingParams {
   // default is the two-point calibration of the simulated potentiometer's nominal part
   // (300 counts extended, 391 counts/rad).
   calibration::PotentiometerCalibration pot{300.0, 1.0 / 391.0};
-  // With kTPose: the first seconds are the still T-pose. Its mean gravity direction gives the
-  // IMU's tilt on the arm (a strap never sits exactly along the bone), which is removed so
-  // that G is level with z up, as the paper's Fig. 1 draws it; 0 leaves the IMU frame as G.
+  // With kTPose: the length of the still T-pose window, s; the first window of this length
+  // that passes tpose_check defines G (a run that starts with motion waits for it). Its mean
+  // gravity direction gives the IMU's tilt on the arm (a strap never sits exactly along the
+  // bone), which is removed so that G is level with z up, as the paper's Fig. 1 draws it; 0
+  // leaves the IMU frame at the first sample as G, unchecked. Default 2.5, range [0, 60].
   double tpose_alignment_s = 2.5;
+  // With kTPose and tpose_alignment_s > 0: what makes a window a still T-pose (tpose.hpp).
+  calibration::TPoseWindowParams tpose_check{};
   // With the T-pose alignment: also turn G about its vertical so that x runs along the bone
   // as the accelerometer's lever arm shows it over the whole recording (lever_arm.hpp), by
   // as much as the fit's confidence allows. false keeps the T-pose's tilt alignment alone.
@@ -51,12 +59,70 @@ struct ArmTrack {
   std::vector<Eigen::Vector3d> wrist_G_m;
   // The lever-arm fit, when the alignment asked for one.
   std::optional<calibration::LeverArmFit> lever_arm;
+  // The sample at which G was fixed (the end of the T-pose window; 0 with kAccMag): the
+  // samples before it are the T-pose and whatever preceded it, not part of an exercise.
+  std::size_t reference_index = 0;
 };
+
+// A recording with no still T-pose window anywhere (trackRecording with kTPose). what()
+// gives the reason for a person, without the file's name (the caller adds it).
+class NoTPoseError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// The sliding search for the T-pose window, one sample at a time; trackRecording and the live
+// tracker (pipeline/live_arm_tracker.hpp) share it, so both pick the same window. The window
+// ending at sample i starts at the latest sample s with t_i − t_s ≥ window_s, and holds the
+// samples from s with t − t_s ≤ window_s (with a still start: samples 0..i, i the first at
+// window_s, as before the check existed). It is accepted when checkTPoseWindow passes.
+class TPoseWindowSearch {
+ public:
+  TPoseWindowSearch(double window_s, const Eigen::Vector3d& upper_arm_axis_sensor,
+                    const calibration::TPoseWindowParams& params);
+  // Adds the next sample (as the filter sees it). True when the window ending at it is a still
+  // T-pose; then window() is that window.
+  bool push(const ImuSample& sample);
+  void reset();
+  // The last full window's check (status kTooShort while the first window is still filling).
+  const calibration::TPoseWindowCheck& lastCheck() const { return last_check_; }
+  // The most telling check of all full windows so far, for the error when none passes: a still
+  // window's (the arm was held but not horizontal) before a moving one's.
+  const calibration::TPoseWindowCheck& bestCheck() const { return best_check_; }
+  std::span<const ImuSample> window() const { return {window_samples_.data(), window_samples_.size()}; }
+
+ private:
+  double window_s_;
+  Eigen::Vector3d upper_arm_axis_sensor_;
+  calibration::TPoseWindowParams params_;
+  std::deque<ImuSample> pending_;
+  std::vector<ImuSample> window_samples_;
+  calibration::TPoseWindowCheck last_check_{};
+  calibration::TPoseWindowCheck best_check_{};
+};
+
+// The T-pose window's means over its samples with finite readings: specific force (its
+// direction is the tilt alignment's "up") and gyro (the bias the sensor corrections left).
+struct TPoseMeans {
+  Eigen::Vector3d accel_mps2 = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gyro_rad_s = Eigen::Vector3d::Zero();
+};
+TPoseMeans tposeMeans(std::span<const ImuSample> window);
+
+// q_arm_from_imu from the T-pose's mean specific force: the rotation that turns the measured
+// "up" onto the arm frame's +z by the shortest arc (the tilt part of the mounting; its part
+// about the vertical is not observable in one still pose). Identity for a zero mean.
+Eigen::Quaterniond tiltAlignment(const TPoseMeans& means);
+
+// The upper arm's long axis (shoulder to elbow) in the sensor frame: +x on a right arm, −x
+// on a left one (arm_kinematics.hpp).
+Eigen::Vector3d upperArmAxisSensor(const ArmGeometry& geometry);
 
 // The sample with params' sensor corrections applied (the same sample when none is set).
 ImuSample calibratedSample(const ImuSample& sample, const ArmTrackingParams& params);
 
-// Throws std::invalid_argument if the recording has neither elbow_deg nor pot_raw.
+// Throws std::invalid_argument if the recording has neither elbow_deg nor pot_raw, and
+// NoTPoseError when, with kTPose, no window of tpose_alignment_s is a still T-pose.
 ArmTrack trackRecording(const io::ArmRecording& recording, const ArmTrackingParams& params);
 
 struct ArmErrors {

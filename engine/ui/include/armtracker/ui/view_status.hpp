@@ -4,7 +4,9 @@
 //
 // The banner sits at the top of the view while the device is lost (with the time since its
 // last sample), after the tracking failed (with the reason), while waiting for the first
-// sample, and while the tracker measures the T-pose. Nothing is shown while it tracks.
+// sample, and while the tracker waits for a still T-pose, saying what the last window lacked
+// ("Hold the arm still ...", "Raise the arm to the side, horizontal (now 40° below)."). Nothing
+// is shown while it tracks.
 #include <optional>
 #include <string>
 
@@ -18,9 +20,14 @@ struct LinkBanner {
 };
 
 // status: the newest published state's; seconds_since_sample: since that state's sample
-// arrived (nullopt before the first); source and last_error as PipelineStats has them.
-std::optional<LinkBanner> linkBanner(pipeline::TrackingStatus status, std::optional<double> seconds_since_sample,
-                                     const std::string& source, const std::string& last_error);
+// arrived (nullopt before the first); source and last_error as PipelineStats has them;
+// tpose_status and upper_arm_elevation_rad: the newest state's (ArmState), used with
+// kInitialising (calibration::tposeWindowReason).
+std::optional<LinkBanner> linkBanner(
+    pipeline::TrackingStatus status, std::optional<double> seconds_since_sample, const std::string& source,
+    const std::string& last_error,
+    calibration::TPoseWindowStatus tpose_status = calibration::TPoseWindowStatus::kTooShort,
+    double upper_arm_elevation_rad = 0.0);
 
 // Between ImGuiLayer::beginFrame() and endFrame(): the banner centred at the top of the view,
 // which spans [0, view_width) of the display; its text is scaled with the display's height.
