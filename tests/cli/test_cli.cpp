@@ -4,6 +4,11 @@
 
 #include "cli_support.hpp"
 
+#include "armtracker/conventions.hpp"
+#include "armtracker/io/arm_recording.hpp"
+#include "armtracker/sim/arm_motion.hpp"
+#include "armtracker/sim/sensor_model.hpp"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -245,6 +250,30 @@ TEST_CASE("cli: track and evaluate refuse recordings they cannot use") {
   const Result bad_lever = run("track --in " + imu_only.string() + " --out x.csv --lever-arm maybe");
   CHECK(bad_lever.status == 2);
   CHECK(bad_lever.output.find("--lever-arm: 'maybe', expected on or off") != std::string::npos);
+}
+
+TEST_CASE("cli: a recording with no still T-pose is refused with exit status 2, naming the file and the reason") {
+  TempDir dir;
+  // The arm held still for 8 s, but hanging: still, never a T-pose (fixed seed 3).
+  const armtracker::sim::JointPose hanging{0.0, 0.0, 0.0, 5.0 * armtracker::kRadPerDeg};
+  const fs::path recording = dir / "hanging.csv";
+  armtracker::io::writeArmRecording(
+      recording, armtracker::sim::toRecording(armtracker::sim::simulate(
+                     armtracker::sim::ArmTrajectory({{0.0, hanging}, {8.0, hanging}}),
+                     armtracker::sim::SensorModelParams{}, armtracker::ArmGeometry{}, 8.0, 3)));
+  const std::string expected = recording.string() + ": no still T-pose to define G";
+  for (const std::string& command :
+       {"track --in " + recording.string() + " --out " + (dir / "arm.csv").string(), "evaluate " + recording.string(),
+        "export --in " + recording.string() + " --format bvh --out " + (dir / "arm.bvh").string()}) {
+    INFO(command);
+    const Result r = run(command);
+    CHECK(r.status == 2);
+    CHECK(r.output.find(expected) != std::string::npos);
+    CHECK(r.output.find("below horizontal") != std::string::npos);
+  }
+  CHECK_FALSE(fs::exists(dir / "arm.csv"));
+  // accmag needs no T-pose: the same recording tracks in ENU.
+  CHECK(run("track --init accmag --in " + recording.string() + " --out " + (dir / "enu.csv").string()).status == 0);
 }
 
 TEST_CASE("cli: bench arm prints the suite's errors beside the paper's") {

@@ -3,12 +3,17 @@
 // worker, and states published without a sample (link lost, failed) reach on_status.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
+#include <string>
+#include <vector>
 #include <thread>
 
 #include "armtracker/math/so3.hpp"
 #include "armtracker/pipeline/live_arm_tracker.hpp"
 #include "armtracker/pipeline/pipeline.hpp"
+#include "armtracker/sim/arm_motion.hpp"
 #include "armtracker/sim/sensor_model.hpp"
 #include "armtracker/tracking/arm_tracking.hpp"
 
@@ -104,6 +109,118 @@ TEST_CASE("LiveArmTracker with accmag init tracks from the first sample, in ENU"
   const ArmState first = live.update(rawFromRecording(recording, 0));
   CHECK(first.status == TrackingStatus::kTracking);
   CHECK(so3::angleBetween(first.q_G_from_upperarm, batch.q_G_from_upperarm[0]) < 1e-7);
+}
+
+// The T-pose guard (tracking/arm_tracking.hpp, TPoseWindowSearch): G comes from the first still,
+// near-horizontal window, live and batch alike, and a run without one is never tracked.
+namespace {
+
+constexpr double kDeg = kRadPerDeg;
+
+io::ArmRecording viaPoseRecording(std::vector<sim::ViaPose> via, double seconds, unsigned seed) {
+  return sim::toRecording(
+      sim::simulate(sim::ArmTrajectory(std::move(via)), sim::SensorModelParams{}, ArmGeometry{}, seconds, seed));
+}
+
+// 4 s of arm motion (a forward swing up and down and out), the still T-pose from 4 s to 8 s,
+// then a forward flexion to 97° held from 9.5 s to 11 s: the clinic's case, where a G taken from
+// the first 2.5 s read that reach as about 0°.
+io::ArmRecording motionThenTPose(unsigned seed) {
+  const sim::JointPose tpose{0.0, 90.0 * kDeg, 0.0, 5.0 * kDeg};
+  const sim::JointPose reach{90.0 * kDeg, 97.0 * kDeg, 0.0, 5.0 * kDeg};
+  return viaPoseRecording({{0.0, {90.0 * kDeg, 30.0 * kDeg, 0.0, 20.0 * kDeg}},
+                           {1.3, {90.0 * kDeg, 110.0 * kDeg, 0.0, 40.0 * kDeg}},
+                           {2.6, {30.0 * kDeg, 50.0 * kDeg, 10.0 * kDeg, 10.0 * kDeg}},
+                           {4.0, tpose},
+                           {8.0, tpose},
+                           {9.5, reach},
+                           {11.0, reach}},
+                          12.0, seed);
+}
+
+}  // namespace
+
+TEST_CASE("after a moving start, live and batch take G from the still T-pose at 4 s and agree sample by sample") {
+  const io::ArmRecording recording = motionThenTPose(11);
+  ArmTrackingParams params;
+  params.lever_arm_alignment = false;  // causal, as live
+  const ArmTrack batch = trackRecording(recording, params);
+  // The T-pose is reached at rest at 4 s, so the first still window ends near 6.5 s: up to
+  // 0.3 s sooner, as the minimum-jerk approach's last tenths move less than the tremor limits
+  // allow, and never before the swing's end at 2.6 s + 2.5 s.
+  const double reference_t_s = batch.t_s[batch.reference_index];
+  CHECK(reference_t_s >= 6.2);
+  CHECK(reference_t_s <= 6.8);
+
+  LiveArmTracker live(params);
+  std::size_t moving = 0;
+  double worst_rad = 0.0, worst_m = 0.0;
+  for (std::size_t i = 0; i < recording.samples.size(); ++i) {
+    const ArmState s = live.update(rawFromRecording(recording, i));
+    if (i < batch.reference_index) {
+      REQUIRE(s.status == TrackingStatus::kInitialising);
+      if (s.tpose_status == calibration::TPoseWindowStatus::kMoving) ++moving;
+      continue;
+    }
+    REQUIRE(s.status == TrackingStatus::kTracking);
+    CHECK(s.tpose_status == calibration::TPoseWindowStatus::kOk);
+    worst_rad = std::max(worst_rad, so3::angleBetween(s.q_G_from_upperarm, batch.q_G_from_upperarm[i]));
+    worst_m = std::max(worst_m, (s.wrist_G_m - batch.wrist_G_m[i]).norm());
+  }
+  // Windows ending 2.5–6.5 s hold the swing: the live states said "moving" through them.
+  CHECK(moving > 300);
+  // As the still-start equality test: the same operations, only the last bits may differ.
+  CHECK(worst_rad < 1e-7);
+  CHECK(worst_m < 1e-12);
+
+  // And G is the T-pose's: against the truth the upper arm's RMSE is under 4° from the reference on
+  // (the 2° mounting error's part about the vertical is left without the lever-arm fit), and
+  // the reach at 10 s is 97° of forward elevation, not the 0° a G from the swing gave.
+  double sum_sq_deg2 = 0.0;
+  std::size_t at_10_s = 0;
+  for (std::size_t i = batch.reference_index; i < batch.t_s.size(); ++i) {
+    const double error_deg = so3::angleBetween(batch.q_G_from_upperarm[i], recording.truth[i].q_G_from_upperarm) * kDegPerRad;
+    sum_sq_deg2 += error_deg * error_deg;
+    if (batch.t_s[i] <= 10.0) at_10_s = i;
+  }
+  const double rmse_deg = std::sqrt(sum_sq_deg2 / static_cast<double>(batch.t_s.size() - batch.reference_index));
+  MESSAGE("upper arm RMSE from the reference on: " << rmse_deg << " deg");
+  CHECK(rmse_deg < 4.0);
+  const Eigen::Vector3d humerus_G = batch.q_G_from_upperarm[at_10_s] * Eigen::Vector3d::UnitX();
+  const double elevation_deg = std::acos(std::clamp(-humerus_G.z(), -1.0, 1.0)) * kDegPerRad;  // 0 = hanging
+  MESSAGE("elevation at 10 s: " << elevation_deg << " deg");
+  CHECK(std::abs(elevation_deg - 97.0) < 5.0);
+}
+
+TEST_CASE("an arm held still but hanging is no T-pose: live keeps waiting with the reason, batch refuses it") {
+  const sim::JointPose hanging{0.0, 0.0, 0.0, 5.0 * kDeg};
+  const io::ArmRecording recording = viaPoseRecording({{0.0, hanging}, {8.0, hanging}}, 8.0, 5);
+  ArmTrackingParams params;
+  try {
+    (void)trackRecording(recording, params);
+    FAIL("a recording without a T-pose was tracked");
+  } catch (const NoTPoseError& e) {
+    const std::string what = e.what();
+    CHECK(what.find("no still T-pose") != std::string::npos);
+    CHECK(what.find("held still") != std::string::npos);
+    CHECK(what.find("below horizontal") != std::string::npos);
+  }
+  LiveArmTracker live(params);
+  ArmState last;
+  for (std::size_t i = 0; i < recording.samples.size(); ++i) {
+    last = live.update(rawFromRecording(recording, i));
+    REQUIRE(last.status == TrackingStatus::kInitialising);
+  }
+  CHECK(last.tpose_status == calibration::TPoseWindowStatus::kNotHorizontal);
+  // Hanging is 90° below horizontal; the strap's 2° mounting error tilts it a little.
+  CHECK(std::abs(last.upper_arm_elevation_rad * kDegPerRad + 90.0) < 4.0);
+  const std::string reason = calibration::tposeWindowReason(last.tpose_status, last.upper_arm_elevation_rad);
+  CHECK(reason.find("Raise the arm to the side, horizontal (now ") == 0);
+  CHECK(reason.find("° below).") != std::string::npos);
+
+  // accmag does not need a T-pose: the same recording tracks in ENU.
+  params.init = InitMode::kAccMag;
+  CHECK(trackRecording(recording, params).t_s.size() == recording.samples.size());
 }
 
 TEST_CASE("StateSlot: concurrent readers never see a torn state") {

@@ -23,6 +23,7 @@ namespace {
 
 using armtracker::ImuSample;
 using armtracker::kPi;
+using armtracker::kDegPerRad;
 using armtracker::kRadPerDeg;
 using armtracker::kStandardGravityMps2;
 using Eigen::Matrix3d;
@@ -576,6 +577,63 @@ TEST_CASE("Calibration: T-pose reference from a still window") {
   // The means' direction errors are ~0.01–0.03°; 0.2° bounds their combined effect.
   CHECK(armtracker::test::angleDeg(*reference.q_enu_from_sensor, kTPoseOrientation) < 0.2);
   CHECK(result.used_elbow_samples == 200);
+}
+
+TEST_CASE("Calibration: a T-pose window is still with the upper arm within 20 degrees of horizontal") {
+  const std::uint32_t seed = 4242;
+  INFO("seed = " << seed);
+  std::mt19937 rng(seed);
+  // The arm sideways, facing anywhere (a turn about up), then tilted about the sensor's y:
+  // +down_deg turns x (the right upper arm) below horizontal.
+  const Quaterniond facing(Eigen::AngleAxisd(0.7, Vector3d::UnitZ()));
+  const auto armDown = [&](double down_deg) {
+    return facing * Quaterniond(Eigen::AngleAxisd(down_deg * kRadPerDeg, Vector3d::UnitY()));
+  };
+  const Vector3d right_arm = Vector3d::UnitX(), left_arm = -Vector3d::UnitX();
+  // 2.5 s at 100 Hz, the tracker's window. Mean of 250 accelerometer samples at 0.03 m/s²:
+  // the direction is good to ~0.01°, so 0.3° bounds the elevation.
+  const auto level = cal::checkTPoseWindow(stillSamples(rng, 250, 100.0, armDown(0.0), Vector3d::Zero()), right_arm);
+  CHECK(level.status == cal::TPoseWindowStatus::kOk);
+  CHECK(std::abs(level.upper_arm_elevation_rad) < 0.3 * kRadPerDeg);
+  CHECK(cal::tposeWindowReason(level.status, level.upper_arm_elevation_rad).empty());
+  // A T-pose held 15° low is still one (the strap's tilt and a tired arm).
+  const auto low15 = cal::checkTPoseWindow(stillSamples(rng, 250, 100.0, armDown(15.0), Vector3d::Zero()), right_arm);
+  CHECK(low15.status == cal::TPoseWindowStatus::kOk);
+  CHECK(std::abs(low15.upper_arm_elevation_rad * kDegPerRad + 15.0) < 0.3);
+  // 40° low is not, and the reason says by how much.
+  const std::vector<ImuSample> low40 = stillSamples(rng, 250, 100.0, armDown(40.0), Vector3d::Zero());
+  const auto right40 = cal::checkTPoseWindow(low40, right_arm);
+  CHECK(right40.status == cal::TPoseWindowStatus::kNotHorizontal);
+  CHECK(std::abs(right40.upper_arm_elevation_rad * kDegPerRad + 40.0) < 0.3);
+  CHECK(cal::tposeWindowReason(right40.status, right40.upper_arm_elevation_rad) ==
+        "Raise the arm to the side, horizontal (now 40° below).");
+  // On a left arm the bone runs along −x: the same sensor tilt is the arm 40° above.
+  const auto left40 = cal::checkTPoseWindow(low40, left_arm);
+  CHECK(left40.status == cal::TPoseWindowStatus::kNotHorizontal);
+  CHECK(cal::tposeWindowReason(left40.status, left40.upper_arm_elevation_rad) ==
+        "Lower the arm to the side, horizontal (now 40° above).");
+  // Hanging, held still: the case a G from the first seconds silently got wrong.
+  const auto hanging = cal::checkTPoseWindow(stillSamples(rng, 250, 100.0, armDown(90.0), Vector3d::Zero()), right_arm);
+  CHECK(hanging.status == cal::TPoseWindowStatus::kNotHorizontal);
+  CHECK(std::abs(hanging.upper_arm_elevation_rad * kDegPerRad + 90.0) < 1.0);
+  // Moving: the arm sinking at 10 °/s about the sensor's y from level (25° in the window).
+  std::vector<ImuSample> moving = stillSamples(rng, 250, 100.0, armDown(0.0), Vector3d::Zero());
+  for (ImuSample& sample : moving) {
+    const Quaterniond q = armDown(10.0 * sample.t_s);
+    sample.gyro_sensor_rad_s.y() += 10.0 * kRadPerDeg;
+    sample.accel_sensor_mps2 = q.conjugate() * kGravityUpEnuMps2 + gaussian3(rng, kAccelNoiseMps2);
+    sample.mag_sensor_ut = q.conjugate() * kFieldEnuUt;
+  }
+  const auto swing = cal::checkTPoseWindow(moving, right_arm);
+  CHECK(swing.status == cal::TPoseWindowStatus::kMoving);
+  CHECK(cal::tposeWindowReason(swing.status, swing.upper_arm_elevation_rad) ==
+        "Hold the arm still in the T-pose: it is moving.");
+  // Half a second is too short for the stillness test (tposeStillnessParams: 1 s).
+  CHECK(cal::checkTPoseWindow(stillSamples(rng, 50, 100.0, armDown(0.0), Vector3d::Zero()), right_arm).status ==
+        cal::TPoseWindowStatus::kTooShort);
+  cal::TPoseWindowParams bad;
+  bad.max_arm_tilt_rad = 0.0;
+  CHECK_THROWS_WITH_AS(bad.validate(), doctest::Contains("max_arm_tilt_rad"), std::invalid_argument);
 }
 
 TEST_CASE("Calibration: T-pose failure statuses") {

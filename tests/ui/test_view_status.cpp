@@ -29,6 +29,31 @@ TEST_CASE("link banner: silent while tracking, red with the time while lost, the
   CHECK(tpose->text.find("T-pose") != std::string::npos);
 }
 
+TEST_CASE("link banner: while waiting for the T-pose it says what is wrong with the arm") {
+  using pipeline::TrackingStatus;
+  using calibration::TPoseWindowStatus;
+  // The window still filling: the general words.
+  const auto measuring = ui::linkBanner(TrackingStatus::kInitialising, 0.01, "simulator", "", TPoseWindowStatus::kTooShort);
+  REQUIRE(measuring);
+  CHECK(measuring->text == "Hold still in the T-pose: the tracker is measuring it.");
+  const auto moving = ui::linkBanner(TrackingStatus::kInitialising, 0.01, "simulator", "", TPoseWindowStatus::kMoving);
+  REQUIRE(moving);
+  CHECK_FALSE(moving->error);
+  CHECK(moving->text == "Hold the arm still in the T-pose: it is moving.");
+  const auto low = ui::linkBanner(TrackingStatus::kInitialising, 0.01, "simulator", "", TPoseWindowStatus::kNotHorizontal,
+                                  -40.2 * kRadPerDeg);
+  REQUIRE(low);
+  CHECK(low->text == "Raise the arm to the side, horizontal (now 40° below).");
+  const auto high = ui::linkBanner(TrackingStatus::kInitialising, 0.01, "simulator", "", TPoseWindowStatus::kNotHorizontal,
+                                   31.0 * kRadPerDeg);
+  REQUIRE(high);
+  CHECK(high->text == "Lower the arm to the side, horizontal (now 31° above).");
+  // The reason is for kInitialising only: a lost link says so whatever the last window was.
+  const auto lost = ui::linkBanner(TrackingStatus::kLinkLost, 1.0, "simulator", "", TPoseWindowStatus::kMoving);
+  REQUIRE(lost);
+  CHECK(lost->text.find("LINK LOST") == 0);
+}
+
 TEST_CASE("status bar: source, state, rate, link, frame rate and the sample's age in one line") {
   pipeline::PipelineStats st;
   st.source = "device /dev/ttyACM0";
