@@ -8,6 +8,7 @@
 #   ui/         Dear ImGui panels (calibration, tuning, device, recording) and the viewer session
 #   exercise_report/  rehabilitation exercise reports (HTML, PDF, JSON, CSV, PNG; cairo)
 #   history/    the patients' exercise sessions in SQLite, and progress.html drawn from them
+#   audio/      the patient's view's confirmation chime (ALSA; silent without a device)
 #   app/        the one `armtracker` executable and its subcommands
 file(GLOB ARMTRACKER_ENGINE_PARTS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 set(ARMTRACKER_ENGINE_LIBS "")

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "armtracker/audio/confirmation_sound.hpp"
 #include "armtracker/gfx/headless_context.hpp"
 #include "armtracker/gfx/image_io.hpp"
 #include "armtracker/gfx/render_target.hpp"
@@ -266,6 +267,10 @@ FrameStats runViewerWindow(ui::ViewerSession& session, const ArmTrackingParams& 
                            const ViewerRun& run) {
   gfx::Window window(options.width, options.height, "armtracker");
   gfx::Renderer renderer;
+  // The patient's view's chime on a reached target (silent without an audio device).
+  audio::ConfirmationSound sound;
+  std::fprintf(stderr, "viewer: confirmation sound: %s\n", sound.status().c_str());
+  std::optional<double> last_touch_t_s;
   ui::ImGuiLayer layer(window.handle());
   ui::PanelStates& states = session.panelStates();
   bool show_panels = run.panels;
@@ -358,6 +363,9 @@ FrameStats runViewerWindow(ui::ViewerSession& session, const ArmTrackingParams& 
     frame_rate.frame(frame_start);
     drawViewStatus(session, s.state, docked.view_width, window_height, frame_rate);
     ui::drawPatientView(views.exercise, docked.view_width, static_cast<float>(window_height));
+    // A target reached since the last frame chimes once, with its "Well done!".
+    if (const auto touch = views.exercise.progress.last_touch_t_s; touch && touch != last_touch_t_s) sound.play();
+    last_touch_t_s = views.exercise.progress.last_touch_t_s;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     layer.endFrame();
     ui::probe::endFrame();
