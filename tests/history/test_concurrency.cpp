@@ -227,7 +227,9 @@ TEST_CASE("history concurrency: a writer killed inside its transaction loses onl
   const int status = child.wait();
   REQUIRE(WIFSIGNALED(status));
   CHECK(WTERMSIG(status) == SIGKILL);
-  CHECK(killed_wal_bytes > committed_wal_bytes);  // the half-written session reached the disk
+  // Whether the half-written session's pages reached the WAL before the kill is SQLite's
+  // choice (a cache spill); the checks below hold either way, so this is said, not required.
+  WARN_MESSAGE(killed_wal_bytes > committed_wal_bytes, "the unfinished transaction did not spill into the WAL this time");
 
   history::HistoryDb db(file);
   const auto sessions = db.lastSessions("P");

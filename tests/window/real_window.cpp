@@ -243,6 +243,17 @@ void RealWindow::typeInto(const std::string& name, const std::string& text) {
   key("Return");
 }
 
+bool RealWindow::choose(const std::string& combo, const std::string& option) {
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    if (text(combo + ".value") == option) return true;
+    click(combo);
+    if (!waitFor([&](const nlohmann::json& p) { return p["items"].contains(combo + ": " + option); }, 5.0)) continue;
+    click(combo + ": " + option);
+    if (waitForText(combo + ".value", option, 3.0) && text(combo + ".value") == option) return true;
+  }
+  return false;
+}
+
 fs::path RealWindow::screenshot(const std::string& name) {
   waitFrames(2);
   const fs::path file = dir_ / name;

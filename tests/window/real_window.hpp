@@ -66,6 +66,10 @@ class RealWindow {
   // Replaces the text of the input field labelled `name`: a click selects it all (the panels'
   // fields select on click or Ctrl+A), typing replaces it, Return confirms.
   void typeInto(const std::string& name, const std::string& text);
+  // Chooses `option` in the combo box labelled `combo` (engine/ui/src/widgets.hpp): opens it,
+  // clicks the option, and checks the combo shows it; true when it does. A click the X server
+  // delivered while the list was still opening is tried again (at most three times).
+  bool choose(const std::string& combo, const std::string& option);
 
   std::filesystem::path screenshot(const std::string& name);  // a PNG of the whole screen in dir
   static Rgb meanColour(const std::filesystem::path& png, int x, int y, int w, int h);

@@ -35,10 +35,8 @@ TEST_CASE("window: the Exercise tab starts reach level 1, the patient view count
   CHECK(w.text("exercise.phase") == "idle");
   CHECK(w.text("exercise.shown") == "no");
 
-  w.click("exercise");
-  w.click("exercise: reach");
-  w.click("level");
-  w.click("level: 1");
+  REQUIRE(w.choose("exercise", "reach"));
+  REQUIRE(w.choose("level", "1"));
   w.typeInto("duration [s]", "40");
   w.typeInto("patient id", "p-017");
   CHECK(w.waitForText("exercise.history", "no sessions yet", 5.0));
@@ -53,6 +51,13 @@ TEST_CASE("window: the Exercise tab starts reach level 1, the patient view count
   REQUIRE(w.waitForText("exercise.instruction", "Reach the green target", 20.0));  // after the T-pose
   CHECK(w.text("exercise.score") == "0 / 800");  // 8 targets of 100, none touched yet
   CHECK(w.number("exercise.instruction_px") >= 40.0);
+  // Its window fits its text a frame or two after it appears (ImGui's auto-resize).
+  CHECK(w.waitFor(
+      [](const nlohmann::json& p) {
+        const auto& r = p["items"].value("patient instruction", nlohmann::json::array());
+        return r.size() == 4 && r[3].get<double>() - r[1].get<double>() >= 56.0;
+      },
+      5.0));
   const auto instruction = w.item("patient instruction");
   INFO("instruction " << instruction[0] << " " << instruction[1] << " " << instruction[2] << " " << instruction[3]);
   CHECK(instruction[3] - instruction[1] >= 56.0);  // 56 px text in its box, legible from 3 m

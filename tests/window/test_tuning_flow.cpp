@@ -41,8 +41,7 @@ TEST_CASE("window: Tuning: widgets fit the column, a slider moved by the mouse i
 
   // The simulator knows the truth: the error plot shows it.
   w.reveal("plot");  // back up
-  w.click("plot");
-  w.click("plot: error vs truth");
+  REQUIRE(w.choose("plot", "error vs truth"));
   CHECK(w.waitForText("tuning.plot", "error vs truth", 5.0));
   CHECK(w.waitForText("tuning.truth", "yes", 5.0));
   CHECK(w.close() == 0);

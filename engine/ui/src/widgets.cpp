@@ -35,6 +35,7 @@ bool probedCombo(const char* label, int* current, const char* const options[], i
   bool changed = false;
   const bool open = ImGui::BeginCombo(label, valid ? options[*current] : "");
   probe::item(visible(label));
+  probe::text(std::string(visible(label)) + ".value", valid ? options[*current] : "");
   if (open) {
     for (int i = 0; i < count; ++i) {
       const bool selected = i == *current;

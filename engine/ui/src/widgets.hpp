@@ -6,7 +6,8 @@ namespace armtracker::ui {
 bool probedButton(const char* label);
 bool probedSmallButton(const char* label);
 // A combo box of `count` options; each option, while the list is open, is an item
-// "<label>: <option>" (ImGui::Combo draws its options where the probe cannot see them).
+// "<label>: <option>" (ImGui::Combo draws its options where the probe cannot see them), and
+// the chosen option is the text "<label>.value".
 bool probedCombo(const char* label, int* current, const char* const options[], int count);
 // A width in multiples of the current font's size, so widgets grow with the text.
 float emWidth(float ems);
