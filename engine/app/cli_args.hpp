@@ -14,6 +14,12 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// An input file that cannot be used as it is (a recording with no still T-pose): main() prints
+// the message, which names the file and the reason, without the usage; exit 2.
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // Runs f, turning a library's std::invalid_argument (a bad name or value) into a UsageError.
 template <class F>
 auto asUsage(F&& f) {

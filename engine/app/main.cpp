@@ -275,6 +275,9 @@ int main(int argc, char** argv) {
     } catch (const armtracker::io::CsvError& e) {
       std::fprintf(stderr, "armtracker %s: %s\n", command.name, e.what());
       return 2;
+    } catch (const InputError& e) {  // a recording that cannot be tracked as it is
+      std::fprintf(stderr, "armtracker %s: %s\n", command.name, e.what());
+      return 2;
     } catch (const armtracker::assets::AssetError& e) {  // a model file that cannot be used
       std::fprintf(stderr, "armtracker %s: %s\n", command.name, e.what());
       return 2;

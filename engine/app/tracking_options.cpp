@@ -55,7 +55,7 @@ ArmTrack trackRecordingFile(const io::ArmRecording& recording, const ArmTracking
   try {
     return trackRecording(recording, params);
   } catch (const NoTPoseError& e) {
-    throw UsageError(path + ": " + e.what());
+    throw InputError(path + ": " + e.what());
   }
 }
 

@@ -29,8 +29,9 @@ inline const char* const kTrackingOptionsHelp =
 ArmTrackingParams trackingParamsFromArgs(const Args& args);
 
 // trackRecording on the recording read from `path`; a recording with no still T-pose
-// (NoTPoseError) becomes a UsageError (exit status 2) that names the file and the reason, so
-// it is refused rather than tracked in a G that is no T-pose.
+// (NoTPoseError) becomes an InputError (exit status 2, no usage: the command line was right)
+// that names the file and the reason, so it is refused rather than tracked in a G that is no
+// T-pose.
 ArmTrack trackRecordingFile(const io::ArmRecording& recording, const ArmTrackingParams& params, const std::string& path);
 
 // What the lever-arm fit did, in one line: the turn applied about the vertical, or why not

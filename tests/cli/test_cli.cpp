@@ -270,6 +270,7 @@ TEST_CASE("cli: a recording with no still T-pose is refused with exit status 2, 
     CHECK(r.status == 2);
     CHECK(r.output.find(expected) != std::string::npos);
     CHECK(r.output.find("below horizontal") != std::string::npos);
+    CHECK(r.output.find("usage:") == std::string::npos);  // the file is wrong, not the command line
   }
   CHECK_FALSE(fs::exists(dir / "arm.csv"));
   // accmag needs no T-pose: the same recording tracks in ENU.
