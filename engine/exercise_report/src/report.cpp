@@ -4,12 +4,12 @@
 
 namespace armtracker::exercise_report {
 
-std::string localDateTimeNow() {
+std::string localDateTimeNow(const char* strftime_format) {
   const std::time_t now = std::time(nullptr);
   std::tm local{};
   localtime_r(&now, &local);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M", &local);
+  char buf[64];
+  std::strftime(buf, sizeof buf, strftime_format, &local);
   return buf;
 }
 

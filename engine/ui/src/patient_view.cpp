@@ -8,6 +8,7 @@
 
 #include "armtracker/ui/imgui_layer.hpp"
 #include "armtracker/ui/ui_probe.hpp"
+#include "widgets.hpp"
 
 namespace armtracker::ui {
 namespace {
@@ -37,10 +38,6 @@ bool textPx(float px) {
   return font != nullptr;
 }
 
-constexpr ImGuiWindowFlags kOverlayFlags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
-                                           ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize |
-                                           ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav;
-
 // One line of large text in a window of its own, at `pos` with `pivot`; returns its rectangle.
 ImVec4 bigText(const char* id, const std::string& text, float px, ImVec2 pos, ImVec2 pivot, ImVec4 colour, float max_width,
                ImVec4 background = ImVec4(0.02f, 0.03f, 0.05f, 0.72f)) {
@@ -50,7 +47,7 @@ ImVec4 bigText(const char* id, const std::string& text, float px, ImVec2 pos, Im
   ImGui::PushStyleColor(ImGuiCol_Text, colour);
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(px * 0.4f, px * 0.2f));
   ImVec4 r;
-  if (ImGui::Begin(id, nullptr, kOverlayFlags)) {
+  if (ImGui::Begin(id, nullptr, kOverlayWindowFlags)) {
     const bool pushed = textPx(px);
     ImGui::PushTextWrapPos(max_width - px * 0.8f);
     ImGui::TextUnformatted(text.c_str());
@@ -162,7 +159,7 @@ void drawPatientView(const ExerciseView& view, float view_width, float display_h
     ImGui::SetNextWindowSizeConstraints(ImVec2(std::min(w * 0.6f, w - 2 * margin), 0), ImVec2(w - 2 * margin, h - 2 * margin));
     ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.02f, 0.04f, 0.07f, 0.9f));
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(line_px, line_px * 0.6f));
-    if (ImGui::Begin("##patient_complete", nullptr, kOverlayFlags)) {
+    if (ImGui::Begin("##patient_complete", nullptr, kOverlayWindowFlags)) {
       const bool pushed = textPx(title_px);
       ImGui::TextColored(green, "%s", s.instruction.c_str());
       ImGui::SetWindowFontScale(line_px / ImGui::GetFont()->FontSize);
@@ -225,7 +222,7 @@ void drawPatientView(const ExerciseView& view, float view_width, float display_h
     const float px = std::clamp(h / 28.0f, 24.0f, 60.0f);
     ImGui::SetNextWindowPos(ImVec2(margin, h - 2.5f * px), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
     ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.02f, 0.03f, 0.05f, 0.72f));
-    if (ImGui::Begin("##patient_gauges", nullptr, kOverlayFlags)) {
+    if (ImGui::Begin("##patient_gauges", nullptr, kOverlayWindowFlags)) {
       const bool pushed = textPx(px);
       const float bar_w = std::max(8.0f * px, 0.3f * w), bar_h = 0.6f * px;
       for (const exercise::RomGauge& g : view.gauges) {

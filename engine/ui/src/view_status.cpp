@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include "armtracker/ui/ui_probe.hpp"
+#include "widgets.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -44,10 +45,7 @@ void drawLinkBanner(const LinkBanner& banner, float view_width, float display_he
   ImGui::SetNextWindowSizeConstraints(ImVec2(0.0f, 0.0f), ImVec2(std::max(200.0f, view_width - 24.0f), display_height));
   ImGui::PushStyleColor(ImGuiCol_WindowBg, colour);
   ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 1.0f, 1.0f, 1.0f));
-  constexpr ImGuiWindowFlags kFlags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
-                                      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize |
-                                      ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav;
-  if (ImGui::Begin("##link_banner", nullptr, kFlags)) {
+  if (ImGui::Begin("##link_banner", nullptr, kOverlayWindowFlags)) {
     // Legible from a distance: larger than the panels' text, growing with the display.
     ImGui::SetWindowFontScale(std::clamp(display_height / 600.0f, 1.2f, 2.5f));
     ImGui::PushTextWrapPos(std::max(200.0f, view_width - 48.0f));
@@ -82,10 +80,7 @@ void drawStatusBar(const std::string& line, float view_width, float display_heig
   ImGui::SetNextWindowPos(ImVec2(0.0f, display_height), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
   ImGui::SetNextWindowSizeConstraints(ImVec2(view_width, 0.0f), ImVec2(view_width, display_height));
   ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.08f, 0.08f, 0.09f, 0.85f));
-  constexpr ImGuiWindowFlags kFlags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
-                                      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
-                                      ImGuiWindowFlags_NoNav | ImGuiWindowFlags_AlwaysAutoResize;
-  if (ImGui::Begin("##status_bar", nullptr, kFlags)) {
+  if (ImGui::Begin("##status_bar", nullptr, kOverlayWindowFlags)) {
     ImGui::SetWindowFontScale(std::clamp(display_height / 720.0f, 1.0f, 2.0f));
     ImGui::PushTextWrapPos(0.0f);  // wrap at the window's edge
     ImGui::TextUnformatted(line.c_str());

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <filesystem>
 #include <cstdio>
-#include <ctime>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -31,14 +30,6 @@ std::string folderSafe(const std::string& text) {
   return out;
 }
 
-std::string localTime(const char* format) {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  localtime_r(&now, &tm);
-  char text[64];
-  std::strftime(text, sizeof text, format, &tm);
-  return text;
-}
 
 std::vector<std::string> portNames() {
   std::vector<std::string> names;
@@ -446,7 +437,7 @@ void ViewerSession::startExercise(const ExerciseRequest& request) {
       if (r.report_in_subfolder) {
         const std::string& who = !r.patient_id.empty() ? r.patient_id : r.patient_name;
         dir /= folderSafe(who.empty() ? "patient" : who) + "-" + exercise::exerciseKindName(r.config.kind) + "-" +
-               localTime("%Y%m%d-%H%M%S");
+               exercise_report::localDateTimeNow("%Y%m%d-%H%M%S");
       }
       std::error_code error;
       std::filesystem::create_directories(dir, error);

@@ -42,8 +42,8 @@ struct ReportInfo {
   std::string source;        // the recording scored, or "live session"
 };
 
-// Local time now as "YYYY-MM-DD HH:MM", for ReportInfo::date.
-std::string localDateTimeNow();
+// Local time now in a strftime format; by default "YYYY-MM-DD HH:MM", for ReportInfo::date.
+std::string localDateTimeNow(const char* strftime_format = "%Y-%m-%d %H:%M");
 
 void writeSummaryJson(const std::filesystem::path& file, const exercise::ExerciseSummary& summary,
                       const ReportInfo& info);
