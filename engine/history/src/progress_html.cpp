@@ -104,7 +104,9 @@ std::string svgLineChart(const Chart& chart, const std::vector<std::string>& dat
   // At most about eight date labels, so they do not overlap.
   const std::size_t every = std::max<std::size_t>(1, (n + 7) / 8);
   for (std::size_t i = 0; i < n; i += every) {
-    svg += "<text x=\"" + number(x(i)) + "\" y=\"" + number(kTop + plot_h + 16) + "\" text-anchor=\"middle\">" +
+    // The newest date ends at the plot's right edge instead of running past the chart.
+    const char* anchor = n > 1 && i == n - 1 ? "end" : "middle";
+    svg += "<text x=\"" + number(x(i)) + "\" y=\"" + number(kTop + plot_h + 16) + "\" text-anchor=\"" + anchor + "\">" +
            escaped(dates[i]) + "</text>\n";
   }
   svg += "<text x=\"" + number(kLeft + plot_w / 2) + "\" y=\"" + number(kHeight - 8) +
@@ -187,7 +189,7 @@ std::string progressHtml(const std::string& patient, const std::vector<SessionRe
   if (!sessions.empty()) html += ", " + escaped(sessions.front().started_at) + " to " + escaped(sessions.back().started_at);
   html += ".</p>\n";
   for (const Chart& chart : charts) html += "<figure>\n" + svgLineChart(chart, dates) + "</figure>\n";
-  html += "<h2>Sessions</h2>\n<pre>\n";
+  html += "<h2>Sessions</h2>\n<pre style=\"white-space: pre-wrap\">\n";  // wraps on a narrow page
   for (const SessionRecord& r : sessions) html += escaped(sessionLine(r)) + "\n";
   return html + "</pre>\n</body>\n</html>\n";
 }
