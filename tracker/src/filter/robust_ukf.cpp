@@ -257,7 +257,9 @@ void RobustUkf::correctMag(const Eigen::Vector3d& mag_sensor, const Eigen::Vecto
     if (state_.mag_candidate_s < params_.mag_new_field_s) {
       state_.mag_consistent_s = 0.0;
       ++state_.mag_disturbed;
-      diagnostics_.mag_disturbed = true;
+      diagnostics_.mag_trust = std::abs(norm - state_.mag_norm_ref) > params_.mag_norm_threshold * state_.mag_norm_ref
+                                   ? MagTrust::kNormOff
+                                   : MagTrust::kDipOff;
       return;
     }
     state_.mag_norm_ref = state_.mag_candidate_norm;
@@ -268,7 +270,7 @@ void RobustUkf::correctMag(const Eigen::Vector3d& mag_sensor, const Eigen::Vecto
   state_.mag_consistent_s += dt_s;
   if (state_.mag_consistent_s < params_.mag_settle_s) {
     ++state_.mag_disturbed;
-    diagnostics_.mag_disturbed = true;
+    diagnostics_.mag_trust = MagTrust::kSettling;
     return;
   }
 
@@ -299,10 +301,8 @@ void RobustUkf::correctMag(const Eigen::Vector3d& mag_sensor, const Eigen::Vecto
       linearCorrection<1>(state_.x, state_.covariance, H, residual, R, G, params_.mag_nis_gate, &accepted);
   diagnostics_.heading_innovation_rad = residual(0);
   diagnostics_.mag_used = accepted;
-  if (!accepted) {
-    ++state_.mag_disturbed;
-    diagnostics_.mag_disturbed = true;
-  }
+  diagnostics_.mag_trust = accepted ? MagTrust::kUsed : MagTrust::kGated;
+  if (!accepted) ++state_.mag_disturbed;
 }
 
 void RobustUkf::correctRest(const Eigen::Vector3d& gyro_sensor_rad_s, const Eigen::Vector3d& accel_sensor_mps2,
@@ -349,6 +349,7 @@ void RobustUkf::update(const ImuSample& sample) {
     }
   }
   if (valid.accel_ok) correctAccel(sample.accel_sensor_mps2, step.dt_s);
+  if (!valid.mag_ok) diagnostics_.mag_trust = MagTrust::kNoReading;
   if (valid.mag_ok) correctMag(sample.mag_sensor_ut, valid.gyro_ok ? sample.gyro_sensor_rad_s : Eigen::Vector3d::Zero(), step.dt_s);
   if (valid.gyro_ok && valid.accel_ok) correctRest(sample.gyro_sensor_rad_s, sample.accel_sensor_mps2, step.dt_s);
   monitorDivergence(step.dt_s);

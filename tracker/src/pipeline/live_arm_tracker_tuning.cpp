@@ -61,7 +61,7 @@ void LiveArmTracker::fillFilterDiagnostics(FilterDiagnosticsSample& out) const {
       out.mag_nis = d.mag_nis;
       out.heading_innovation_rad = d.heading_innovation_rad;
     }
-    out.mag_disturbed = d.mag_disturbed;
+    out.mag_trust = d.mag_trust;
     out.at_rest = d.at_rest;
   } else if (const auto* paper = dynamic_cast<const PaperUkf*>(filter_.get())) {
     const PaperUkfDiagnostics& d = paper->diagnostics();

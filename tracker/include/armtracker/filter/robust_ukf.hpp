@@ -22,6 +22,7 @@
 #include <Eigen/Geometry>
 
 #include "armtracker/filter/lowpass.hpp"
+#include "armtracker/filter/mag_trust.hpp"
 #include "armtracker/filter/orientation_filter.hpp"
 #include "armtracker/filter/unscented.hpp"
 
@@ -145,7 +146,7 @@ struct RobustUkfDiagnostics {
   double heading_innovation_rad = 0.0;
   bool accel_used = false;
   bool mag_used = false;
-  bool mag_disturbed = false;
+  MagTrust mag_trust = MagTrust::kNotReported;  // why the field was or was not used
   bool at_rest = false;
   bool covariance_repaired = false;
   bool divergence_detected = false;  // this sample ended a divergence: re-init from the next usable one

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "armtracker/filter/filter_factory.hpp"
+#include "armtracker/filter/mag_trust.hpp"
 
 namespace armtracker::pipeline {
 
@@ -38,7 +39,7 @@ struct FilterDiagnosticsSample {
   double mag_nis = std::numeric_limits<double>::quiet_NaN();
   double heading_innovation_rad = std::numeric_limits<double>::quiet_NaN();
   int paper_rows = 0;
-  bool mag_disturbed = false;
+  MagTrust mag_trust = MagTrust::kNotReported;  // filter/mag_trust.hpp
   bool at_rest = false;
   // The raw readings as the worker received them: sensor frame, SI units.
   std::array<double, 3> gyro_sensor_rad_s{};
