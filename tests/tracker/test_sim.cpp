@@ -426,7 +426,7 @@ TEST_CASE("sim: sensor parameters from a file, and its mistakes named by line") 
   sim::SensorModelParams untouched;
   CHECK_THROWS_WITH(sim::parseSensorParams("\nwarp_drive = 9\n", "s.txt", untouched), doctest::Contains("s.txt:2: unknown sensor parameter 'warp_drive'"));
   CHECK_THROWS_WITH(sim::parseSensorParams("gyro_quantise = yes\n", "s.txt", untouched), doctest::Contains("expected 0 or 1"));
-  CHECK_THROWS_WITH(sim::parseSensorParams("mag_disturbance = 1 2 3\n", "s.txt", untouched), doctest::Contains("start_s duration_s x y z"));
+  CHECK_THROWS_WITH(sim::parseSensorParams("mag_disturbance = 1 2 3\n", "s.txt", untouched), doctest::Contains("expected 'start_s duration_s|stays x y z [ramp_s]'"));
   CHECK_THROWS_WITH(sim::parseSensorParams("rate_hz = -5\n", "s.txt", untouched), doctest::Contains("rate_hz"));
   CHECK(untouched.mag_disturbances.empty());
 }

@@ -281,6 +281,40 @@ void ArmTrajectory::setTremor(const Tremor& tremor) {
   tremor_ = tremor;
 }
 
+void TrunkSway::validate() const {
+  for (const double amplitude : amplitude_rad) requireFiniteIn("TrunkSway", "amplitude_rad", amplitude, 0.0, 0.2, "rad");
+  requireFiniteIn("TrunkSway", "frequency_hz", frequency_hz, 0.0, 2.0, "Hz", /*open_low=*/true);
+  for (const double phase : phase_rad) requireFiniteIn("TrunkSway", "phase_rad", phase, -1e3, 1e3, "rad");
+  requireFiniteIn("TrunkSway", "pivot_below_shoulder_m", pivot_below_shoulder_m, 0.0, 2.0, "m");
+  requireFiniteIn("TrunkSway", "start_s", start_s, -1e9, 1e9, "s");
+  requireFiniteIn("TrunkSway", "ramp_s", ramp_s, 0.0, 100.0, "s");
+}
+
+void ArmTrajectory::setTrunkSway(const TrunkSway& sway) {
+  assert(!uniform_);
+  sway.validate();
+  sway_ = sway;
+}
+
+Eigen::Quaterniond ArmTrajectory::q_G_from_trunk(double t_s) const {
+  const double since_s = t_s - sway_.start_s;
+  const bool still = sway_.amplitude_rad == std::array<double, 3>{};
+  if (since_s <= 0.0 || still) return Eigen::Quaterniond::Identity();
+  const double ramp = sway_.ramp_s > 0.0 ? minimumJerk(std::min(1.0, since_s / sway_.ramp_s)) : 1.0;
+  const double wt = 2.0 * kPi * sway_.frequency_hz * since_s;
+  Eigen::Vector3d rotation_G_rad;
+  for (int i = 0; i < 3; ++i) {
+    const auto axis = static_cast<std::size_t>(i);
+    rotation_G_rad(i) = ramp * sway_.amplitude_rad[axis] * std::sin(wt + sway_.phase_rad[axis]);
+  }
+  return so3::exp(rotation_G_rad);
+}
+
+Eigen::Vector3d ArmTrajectory::shoulder_G_m(double t_s) const {
+  const Eigen::Vector3d shoulder_from_pivot_G_m(0.0, 0.0, sway_.pivot_below_shoulder_m);
+  return q_G_from_trunk(t_s) * shoulder_from_pivot_G_m - shoulder_from_pivot_G_m;
+}
+
 ArmTrajectory ArmTrajectory::uniformRotation(const Eigen::Vector3d& rate_G_rad_s, double elbow_rad) {
   ArmTrajectory trajectory;
   trajectory.uniform_ = true;
@@ -348,7 +382,7 @@ double ArmTrajectory::nextRestTime_s(double t_s) const {
 Eigen::Quaterniond ArmTrajectory::q_G_from_upperarm(double t_s) const {
   if (uniform_) return so3::exp(uniform_rate_G_rad_s_ * t_s);
   const Coords coords = coordsAt(t_s);
-  return rotationFromCoords(coords[0], coords[1], coords[2]);
+  return (q_G_from_trunk(t_s) * rotationFromCoords(coords[0], coords[1], coords[2])).normalized();
 }
 
 double ArmTrajectory::elbow_rad(double t_s) const {

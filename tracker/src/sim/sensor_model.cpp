@@ -1,6 +1,7 @@
 #include "armtracker/sim/sensor_model.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -103,11 +104,7 @@ void SensorModelParams::validate() const {
   requireFiniteIn("SensorModelParams", "mag_lsb_ut", mag_lsb_ut, 0.0, 10.0, "uT");
   requireFiniteIn("SensorModelParams", "mag_range_ut", mag_range_ut, 0.0, 2000.0, "uT", true);
   for (std::size_t i = 0; i < mag_disturbances.size(); ++i) {
-    const MagDisturbance& d = mag_disturbances[i];
-    const std::string name = "mag_disturbances[" + std::to_string(i) + "]";
-    requireFiniteIn("SensorModelParams", name + ".start_s", d.start_s, -1e9, 1e9, "s");
-    requireFiniteIn("SensorModelParams", name + ".duration_s", d.duration_s, 0.0, 1e9, "s");
-    for (int k = 0; k < 3; ++k) requireFiniteIn("SensorModelParams", name + ".field_G_ut", d.field_G_ut(k), -1e4, 1e4, "uT");
+    mag_disturbances[i].validate("SensorModelParams.mag_disturbances[" + std::to_string(i) + "]");
   }
   requireFiniteIn("SensorModelParams", "pot_max_counts", pot_max_counts, 0.0, 65535.0, "counts", true);
   requireFiniteIn("SensorModelParams", "pot_offset_counts", pot_offset_counts, 0.0, pot_max_counts, "counts");
@@ -120,6 +117,40 @@ void SensorModelParams::validate() const {
   requireFiniteIn("SensorModelParams", "pot_noise_counts", pot_noise_counts, 0.0, 100.0, "counts");
   requireFiniteIn("SensorModelParams", "pot_axis_tilt_deg", pot_axis_tilt_deg, 0.0, 30.0, "deg");
   requireFiniteIn("SensorModelParams", "pot_tilt_azimuth_deg", pot_tilt_azimuth_deg, -360.0, 360.0, "deg");
+}
+
+double MagDisturbance::weight(double t_s) const {
+  if (!(t_s >= start_s && t_s < end_s())) return 0.0;
+  if (ramp_s <= 0.0) return 1.0;
+  const auto raisedCosine = [](double s) { return 0.5 * (1.0 - std::cos(kPi * std::min(1.0, s))); };
+  const double rise = raisedCosine((t_s - start_s) / ramp_s);
+  return stays() ? rise : std::min(rise, raisedCosine((end_s() - t_s) / ramp_s));
+}
+
+void MagDisturbance::validate(std::string_view name) const {
+  requireFiniteIn(name, "start_s", start_s, -1e9, 1e9, "s");
+  if (!stays()) requireFiniteIn(name, "duration_s", duration_s, 0.0, 1e9, "s");
+  for (int k = 0; k < 3; ++k) requireFiniteIn(name, "field_G_ut", field_G_ut(k), -1e4, 1e4, "uT");
+  requireFiniteIn(name, "ramp_s", ramp_s, 0.0, stays() ? 1e9 : 0.5 * duration_s, "s");
+}
+
+MagDisturbance headingTurningDisturbance(const Eigen::Vector3d& earth_field_G_ut, double magnitude_ut,
+                                         double start_s, double duration_s, double ramp_s) {
+  const Eigen::Vector3d across = Eigen::Vector3d::UnitZ().cross(earth_field_G_ut);
+  assert(across.norm() > 0.0);
+  MagDisturbance disturbance;
+  disturbance.start_s = start_s;
+  disturbance.duration_s = duration_s;
+  disturbance.ramp_s = ramp_s;
+  disturbance.field_G_ut = magnitude_ut * across.normalized();
+  return disturbance;
+}
+
+Eigen::Vector3d earthField_G_ut(const SensorModelParams& params) {
+  const double dip_rad = params.mag_dip_deg * kRadPerDeg;
+  const double heading_rad = params.mag_north_heading_deg * kRadPerDeg;
+  return params.mag_field_ut * Eigen::Vector3d(-std::sin(heading_rad) * std::cos(dip_rad),
+                                               std::cos(heading_rad) * std::cos(dip_rad), -std::sin(dip_rad));
 }
 
 SensorModelParams SensorModelParams::ideal() {
@@ -152,9 +183,12 @@ Eigen::Vector3d specificForce_G_mps2(const ArmTrajectory& trajectory, const Eige
                                      double t_s) {
   // h = 1e-3 s: truncation h²/12·|p⁗| ≈ 1e-5 m/s² at 8 rad/s, rounding eps·|p|/h² ≈ 1e-10.
   constexpr double kStepS = 1e-3;
-  const Eigen::Vector3d p_before = rotate(trajectory.q_G_from_upperarm(t_s - kStepS), lever_upperarm_m);
-  const Eigen::Vector3d p_now = rotate(trajectory.q_G_from_upperarm(t_s), lever_upperarm_m);
-  const Eigen::Vector3d p_after = rotate(trajectory.q_G_from_upperarm(t_s + kStepS), lever_upperarm_m);
+  const auto point_G_m = [&](double t) {
+    return Eigen::Vector3d(trajectory.shoulder_G_m(t) + rotate(trajectory.q_G_from_upperarm(t), lever_upperarm_m));
+  };
+  const Eigen::Vector3d p_before = point_G_m(t_s - kStepS);
+  const Eigen::Vector3d p_now = point_G_m(t_s);
+  const Eigen::Vector3d p_after = point_G_m(t_s + kStepS);
   const Eigen::Vector3d accel_G_mps2 = (p_after - 2.0 * p_now + p_before) / (kStepS * kStepS);
   // Specific force = acceleration − gravity, gravity = −g z_G.
   return accel_G_mps2 + Eigen::Vector3d(0.0, 0.0, kStandardGravityMps2);
@@ -227,10 +261,7 @@ SensorSimulator::SensorSimulator(const SensorModelParams& params, const ArmGeome
   in.accel_noise_mps2 = params.accel_noise_density_mps2_rthz * std::sqrt(params.rate_hz);
   in.accel_walk_mps2 = params.accel_bias_random_walk_mps2_rts * std::sqrt(in.dt_s);
 
-  const double dip_rad = params.mag_dip_deg * kRadPerDeg;
-  const double heading_rad = params.mag_north_heading_deg * kRadPerDeg;
-  in.field_G_ut = params.mag_field_ut * Eigen::Vector3d(-std::sin(heading_rad) * std::cos(dip_rad),
-                                                        std::cos(heading_rad) * std::cos(dip_rad), -std::sin(dip_rad));
+  in.field_G_ut = earthField_G_ut(params);
 
   // The case's position: along the bone, then out from it where its normal z_IMU points
   // (that normal's part across the bone), rocked about the bone by the contact angle. The
@@ -294,9 +325,7 @@ SimSample SensorSimulator::sample(const ArmTrajectory& trajectory, double t_s, b
 
   Eigen::Vector3d total_field_G_ut = in.field_G_ut;
   for (const MagDisturbance& disturbance : params.mag_disturbances) {
-    if (t_s >= disturbance.start_s && t_s < disturbance.start_s + disturbance.duration_s) {
-      total_field_G_ut += disturbance.field_G_ut;
-    }
+    total_field_G_ut += disturbance.weight(t_s) * disturbance.field_G_ut;
   }
   const Eigen::Vector3d mag_reading =
       in.soft_iron * (q_imu_from_G * total_field_G_ut) + in.hard_iron_ut + params.mag_noise_ut * mag_white;

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "armtracker/io/key_value.hpp"
 #include "armtracker/io/text_file.hpp"
@@ -70,13 +71,23 @@ void parseSensorParams(std::string_view text, std::string_view display_name, Sen
     }
     if (line.key == "mag_disturbance") {
       std::istringstream fields{std::string(line.value)};
+      std::vector<std::string> words;
+      for (std::string word; fields >> word;) words.push_back(word);
       MagDisturbance d;
-      double x = 0, y = 0, z = 0;
-      std::string extra;
-      if (!(fields >> d.start_s >> d.duration_s >> x >> y >> z) || (fields >> extra)) {
-        return "mag_disturbance: '" + std::string(line.value) + "', expected 'start_s duration_s x y z' (µT)";
+      const auto number = [&words](std::size_t i, double& value) { return io::parseNumber(words[i], value); };
+      const bool stays = words.size() >= 2 && words[1] == "stays";
+      if (stays) d.duration_s = MagDisturbance::kStays;
+      if ((words.size() != 5 && words.size() != 6) || !number(0, d.start_s) || (!stays && !number(1, d.duration_s)) ||
+          !number(2, d.field_G_ut.x()) || !number(3, d.field_G_ut.y()) || !number(4, d.field_G_ut.z()) ||
+          (words.size() == 6 && !number(5, d.ramp_s))) {
+        return "mag_disturbance: '" + std::string(line.value) +
+               "', expected 'start_s duration_s|stays x y z [ramp_s]' (s, s, µT in G, s)";
       }
-      d.field_G_ut = {x, y, z};
+      try {
+        d.validate("mag_disturbance");
+      } catch (const std::invalid_argument& e) {
+        return e.what();
+      }
       edited.mag_disturbances.push_back(d);
       return {};
     }

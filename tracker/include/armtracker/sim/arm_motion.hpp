@@ -45,6 +45,15 @@
 // Tremor (optional, setTremor): a sinusoid added to every joint coordinate from its start
 // time, its amplitude rising over ramp_s by the minimum-jerk profile, so the T-pose before it
 // stays still and the truth stays smooth.
+//
+// Trunk sway (optional, setTrunkSway): the trunk, and the shoulder with it, turns by a small
+// rotation q_sway(t) about a pivot a fixed distance below the shoulder (the hips, a person
+// standing), so the shoulder moves and the upper arm turns with the trunk:
+//   q_G_from_upperarm(t) = q_sway(t) ⊗ q_arm(t),  shoulder_G_m(t) = R_sway(t)·p − p,
+// q_arm the motion above (relative to the trunk; what poseAt reports), p = (0, 0,
+// pivot_below_shoulder_m) the shoulder seen from the pivot. G stays world-fixed (the arm's
+// frame in the T-pose, shoulder at its origin), and positions of eqs. (5)/(6) stay relative to
+// the shoulder. Without it the trunk is still, as the paper's kinematics assume.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
@@ -135,6 +144,22 @@ struct Tremor {
   void validate() const;
 };
 
+// A slow sway of the trunk (header comment): from start_s on, q_sway = exp(r(t)·v(t)) with
+// v_i = amplitude_rad[i]·sin(2π·frequency_hz·(t − start_s) + phase_rad[i]) about the axes of G
+// (x lateral, y anterior: tilts; z: a twist about the vertical that turns the heading), r
+// rising from 0 to 1 over ramp_s (minimum-jerk). Quiet standing sways by a degree or two at
+// 0.1–0.5 Hz; a person reaching or talking a few degrees more.
+struct TrunkSway {
+  std::array<double, 3> amplitude_rad{};  // about x_G, y_G, z_G; each [0, 0.2] rad; all 0 = still
+  double frequency_hz = 0.3;              // (0, 2] Hz
+  std::array<double, 3> phase_rad{};      // any finite angles, rad
+  double pivot_below_shoulder_m = 0.5;    // [0, 2] m; 0 turns the trunk about the shoulder itself
+  double start_s = 0.0;                   // any finite time, s
+  double ramp_s = 2.0;                    // [0, 100] s
+  // Throws std::invalid_argument naming the field, its value and the valid range.
+  void validate() const;
+};
+
 struct MotionSpec {
   Motion motion = Motion::kReachForward;
   Speed speed = Speed::kMedium;
@@ -168,8 +193,12 @@ class ArmTrajectory {
   // (a turntable), not a human motion.
   static ArmTrajectory uniformRotation(const Eigen::Vector3d& rate_G_rad_s, double elbow_rad);
 
-  // Upper-arm (bone) orientation at t, unit. Before 0 the start pose, after the end the last.
+  // Upper-arm (bone) orientation at t in G, unit, the trunk's sway included. Before 0 the
+  // start pose, after the end the last (the sway goes on).
   Eigen::Quaterniond q_G_from_upperarm(double t_s) const;
+  // The shoulder's position in G at t relative to where it was with the trunk upright, m:
+  // zero without a trunk sway.
+  Eigen::Vector3d shoulder_G_m(double t_s) const;
   // True elbow flexion at t, rad.
   double elbow_rad(double t_s) const;
   // Angular velocity of the upper arm in its own frame, rad/s: the central difference
@@ -177,7 +206,7 @@ class ArmTrajectory {
   Eigen::Vector3d angularVelocity_upperarm_rad_s(double t_s) const;
 
   // The pose at t in joint coordinates (the plane of elevation is atan2 of the swing, 0 for the
-  // hanging arm), tremor included, clamped to the joint limits. Not for uniformRotation
+  // hanging arm), tremor included, relative to the trunk (no sway), clamped to the joint limits. Not for uniformRotation
   // (asserted).
   JointPose poseAt(double t_s) const;
   // The earliest time ≥ t_s at which the planned motion is at rest (a tremor never stops):
@@ -189,6 +218,10 @@ class ArmTrajectory {
   // (asserted).
   void setTremor(const Tremor& tremor);
   const Tremor& tremor() const { return tremor_; }
+  // Sways the trunk under the motion (validated; std::invalid_argument). Not for
+  // uniformRotation (asserted).
+  void setTrunkSway(const TrunkSway& sway);
+  const TrunkSway& trunkSway() const { return sway_; }
 
   // The via-poses in time order; the first two bracket the T-pose. Empty for uniformRotation.
   const std::vector<ViaPose>& viaPoses() const { return via_poses_; }
@@ -205,7 +238,11 @@ class ArmTrajectory {
   std::vector<ViaPose> via_poses_;
   std::vector<Coords> via_coords_;
   std::vector<Coords> via_rates_;  // d(coords)/dt at each via-pose, rad/s (0 at rest)
+  // The sway's rotation of the trunk in G at t (identity without one).
+  Eigen::Quaterniond q_G_from_trunk(double t_s) const;
+
   Tremor tremor_;
+  TrunkSway sway_;
   bool uniform_ = false;
   Eigen::Vector3d uniform_rate_G_rad_s_ = Eigen::Vector3d::Zero();
   double uniform_elbow_rad_ = 0.0;

@@ -18,11 +18,14 @@
 // temperature drift, the sensors' internal low-pass filters, sample-time jitter and dropouts,
 // the magnetometer's lower output rate (every IMU sample gets a fresh magnetometer reading),
 // soft-tissue motion of the strap beyond the fixed mounting and contact angle, and any motion
-// of the shoulder joint centre itself (the trunk and shoulder girdle are still, as the paper's
-// kinematics assume), which a real accelerometer would also feel.
+// of the shoulder joint centre but the trunk's sway (arm_motion.hpp, setTrunkSway: the
+// accelerometer feels it, the gyro turns with it): the shoulder girdle's own motion (a shrug,
+// protraction) is not modelled.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <limits>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include "armtracker/io/arm_recording.hpp"
@@ -32,12 +35,38 @@
 
 namespace armtracker::sim {
 
-// A magnetic disturbance (a steel table, a phone): a field added in G for a time window.
+// A magnetic disturbance (a steel table, a phone brought near): a field added in G over
+// [start_s, start_s + duration_s), weighted by weight(t): it rises over the first ramp_s by a
+// raised cosine (1 − cos(π·s))/2, s = (t − start_s)/ramp_s, is whole in between and falls the
+// same way over the last ramp_s, so with ramp_s > 0 the field has no step (an object moved
+// near and away). ramp_s = 0 is a step on and off.
 struct MagDisturbance {
   double start_s = 0.0;     // start time, s; any finite value
-  double duration_s = 0.0;  // length, s; [0, ∞)
-  Eigen::Vector3d field_G_ut = Eigen::Vector3d::Zero();  // added field in G, µT
+  // Length from the start of the rise to the end of the fall, s; [0, 1e9], or kStays.
+  double duration_s = 0.0;
+  Eigen::Vector3d field_G_ut = Eigen::Vector3d::Zero();  // added field in G, µT; each component [−1e4, 1e4]
+  // Rise and fall time, s. Default 0 (a step). Range [0, duration_s / 2]; with kStays [0, 1e9].
+  double ramp_s = 0.0;
+
+  // duration_s of a disturbance that stays to the end of the run (it rises, never falls).
+  static constexpr double kStays = std::numeric_limits<double>::infinity();
+  bool stays() const { return duration_s == kStays; }
+  // When the added field is gone, s: start_s + duration_s (∞ when it stays).
+  double end_s() const { return start_s + duration_s; }
+  // The fraction of field_G_ut present at t, [0, 1] (header comment).
+  double weight(double t_s) const;
+  // Throws std::invalid_argument as "NAME.FIELD = VALUE UNIT, expected …", NAME = `name`.
+  void validate(std::string_view name) const;
 };
+
+// A disturbance that turns the field's heading while keeping its norm nearly constant, as a
+// steel object beside the arm does: an added field of `magnitude_ut` (µT; its sign picks the
+// side) along z_G × earth_field_G_ut, which is horizontal and perpendicular to the earth's
+// field. The horizontal field then turns by atan(magnitude / |horizontal part|) about z_G
+// and the norm grows only to second order, by the factor √(1 + (magnitude / |earth field|)²)
+// (4.8 % at 15 µT on a 48 µT field). earth_field_G_ut must have a horizontal part.
+MagDisturbance headingTurningDisturbance(const Eigen::Vector3d& earth_field_G_ut, double magnitude_ut,
+                                         double start_s, double duration_s, double ramp_s);
 
 struct SensorModelParams {
   // Output rate, Hz. Default 100 (the paper's UM7 rate). Range (0, 10000].
@@ -213,14 +242,19 @@ std::vector<SimSample> simulate(const ArmTrajectory& trajectory, const SensorMod
                                 const ArmGeometry& geometry, double duration_s, unsigned seed);
 
 // The specific force at the IMU's mounting point in G, m/s²: the point's acceleration
-// d²/dt²(R(t)·r) (central difference, h = 1e-3 s, error ~1e-5 m/s² for rapid motions) minus
-// gravity (−g z_G). r = lever_upperarm_m in the upper-arm frame.
+// d²/dt²(s(t) + R(t)·r) (central difference, h = 1e-3 s, error ~1e-5 m/s² for rapid motions)
+// minus gravity (−g z_G). r = lever_upperarm_m in the upper-arm frame, s the shoulder's
+// position (trajectory.shoulder_G_m: zero unless the trunk sways).
 Eigen::Vector3d specificForce_G_mps2(const ArmTrajectory& trajectory, const Eigen::Vector3d& lever_upperarm_m,
                                      double t_s);
 
 // The samples as a recording in the project's format (readings, pot_raw and the truth), as
 // `armtracker simulate` writes it and the tracking reads it.
 io::ArmRecording toRecording(const std::vector<SimSample>& samples);
+
+// The earth's field in G, µT: mag_field_ut at mag_dip_deg below the horizontal, its
+// horizontal part toward mag_north_heading_deg (the fields' comments).
+Eigen::Vector3d earthField_G_ut(const SensorModelParams& params);
 
 // Counts the potentiometer would read with noise off (before rounding and clipping).
 double potentiometerCountsNoiseFree(const SensorModelParams& params, double elbow_rad);
