@@ -93,7 +93,8 @@ int benchBroad(const Args& args) {
 }  // namespace
 
 int runBench(const std::vector<std::string>& words) {
-  const Args args(words, {"--filter", "--params", "--upper-arm", "--forearm", "--side", "--init", "--lever-arm", "--seeds"},
+  const Args args(words, {"--filter", "--params", "--upper-arm", "--forearm", "--side", "--init", "--lever-arm", "--seeds",
+                                  "--suite"},
                   {});
   if (args.helpRequested()) {
     printUsage("bench", SharedOptions::kFilter);
@@ -101,7 +102,9 @@ int runBench(const std::vector<std::string>& words) {
   }
   if (args.positional().empty()) throw UsageError("which benchmark? expected 'broad DIR' or 'arm'");
   if (args.positional()[0] == "broad") {
-    if (args.has("--seeds")) throw UsageError("--seeds goes with bench arm");
+    for (const char* option : {"--seeds", "--suite"}) {
+      if (args.has(option)) throw UsageError(std::string(option) + " goes with bench arm");
+    }
     return benchBroad(args);
   }
   if (args.positional()[0] == "arm") {

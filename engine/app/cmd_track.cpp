@@ -1,10 +1,9 @@
-// armtracker track / evaluate / bench arm: whole-arm tracking from recordings, and its
-// accuracy against a recording's truth.
+// armtracker track / evaluate: whole-arm tracking from recordings, and its accuracy against a
+// recording's truth.
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <map>
 #include <thread>
 #include <string>
 #include <vector>
@@ -13,9 +12,8 @@
 #include "armtracker/io/arm_track_csv.hpp"
 #include "armtracker/pipeline/device_source.hpp"
 #include "armtracker/pipeline/pipeline.hpp"
-#include "armtracker/sim/arm_motion.hpp"
-#include "armtracker/sim/sensor_model.hpp"
 #include "armtracker/tracking/arm_tracking.hpp"
+#include "arm_error_table.hpp"
 #include "cli_args.hpp"
 #include "commands.hpp"
 #include "device_options.hpp"
@@ -25,13 +23,6 @@
 namespace armtracker::cli {
 
 namespace {
-
-void printErrors(const char* label, const ArmErrors& e) {
-  std::printf("%-34s %8.2f %8.2f %10.2f %10.2f\n", label, e.elbow_rmse_m * 100.0, e.wrist_rmse_m * 100.0,
-              e.orientation_rmse_deg, e.elbow_angle_rmse_deg);
-}
-
-const char* const kErrorHeader = "%-34s %8s %8s %10s %10s\n";
 
 // track --device: the live pipeline (the same LiveArmTracker as the viewer) for `seconds` of
 // wall time; every state past the T-pose window goes to the CSV, the link statistics to stderr.
@@ -163,76 +154,9 @@ int runEvaluate(const std::vector<std::string>& words) {
   const ArmTrack track = trackRecordingFile(recording, params, in);
   const ArmErrors e = armErrors(track, recording);
   std::printf("%s\n", leverArmSummary(track).c_str());
-  std::printf(kErrorHeader, "RMSE", "elbow cm", "wrist cm", "upper deg", "angle deg");
-  printErrors(in.c_str(), e);
+  printArmErrorHeader("RMSE");
+  printArmErrors(in.c_str(), e);
   std::printf("%-34s %8.2f %8.2f\n", "paper (Xsens MVN, Section IV)", 4.0, 10.0);
-  return 0;
-}
-
-int runBenchArm(const Args& args) {
-  // The fixed suite: every motion × speed × seeds 1..N, 20 s each; N = 2 gives 72 trials, like
-  // the paper's 60 samples of everyday and extreme motions. More seeds, more mounting draws.
-  const double seeds_value = args.number("--seeds", 2.0);
-  if (!(seeds_value >= 1.0 && seeds_value <= 100.0 && seeds_value == std::floor(seeds_value))) {
-    throw UsageError("--seeds: expected a whole number in [1, 100]");
-  }
-  const auto seed_count = static_cast<unsigned>(seeds_value);
-  constexpr double kTrialSeconds = 20.0;
-  ArmTrackingParams params = trackingParamsFromArgs(args);
-  std::vector<std::string> names = args.values("--filter");
-  if (names.empty()) names = {"robust", "paper"};
-  std::printf("arm suite: %zu motions x 3 speeds x %u seeds, %.0f s each, %s arm l_u = %.2f m, l_f = %.2f m, "
-              "lever-arm alignment %s\n",
-              sim::kAllMotions.size(), seed_count, kTrialSeconds,
-              params.geometry.side == ArmSide::kRight ? "right" : "left", params.geometry.upper_arm_length_m,
-              params.geometry.forearm_length_m, params.lever_arm_alignment ? "on" : "off");
-  for (const auto& name : names) {
-    params.filter_name = name;
-    std::map<std::string, std::pair<ArmErrors, int>> by_motion, by_speed;
-    std::pair<ArmErrors, int> all{};
-    const auto add = [](std::pair<ArmErrors, int>& sum, const ArmErrors& e) {
-      sum.first.elbow_rmse_m += e.elbow_rmse_m;
-      sum.first.wrist_rmse_m += e.wrist_rmse_m;
-      sum.first.orientation_rmse_deg += e.orientation_rmse_deg;
-      sum.first.elbow_angle_rmse_deg += e.elbow_angle_rmse_deg;
-      ++sum.second;
-    };
-    for (const auto motion : sim::kAllMotions) {
-      for (const auto speed : sim::kAllSpeeds) {
-        for (unsigned seed = 1; seed <= seed_count; ++seed) {
-          sim::MotionSpec spec;
-          spec.motion = motion;
-          spec.speed = speed;
-          spec.duration_s = kTrialSeconds;
-          spec.seed = seed;
-          const io::ArmRecording recording = sim::toRecording(sim::simulate(
-              sim::ArmTrajectory(spec), sim::SensorModelParams{}, params.geometry, spec.duration_s, spec.seed));
-          const ArmErrors e = armErrors(trackRecording(recording, params), recording);
-          add(by_motion[std::string(sim::motionName(motion))], e);
-          add(by_speed[std::string(sim::speedName(speed))], e);
-          add(all, e);
-        }
-      }
-    }
-    const auto mean = [](const std::pair<ArmErrors, int>& sum) {
-      ArmErrors m = sum.first;
-      const double n = sum.second;
-      m.elbow_rmse_m /= n;
-      m.wrist_rmse_m /= n;
-      m.orientation_rmse_deg /= n;
-      m.elbow_angle_rmse_deg /= n;
-      return m;
-    };
-    std::printf("\nfilter '%s': mean of per-trial RMSE\n", name.c_str());
-    std::printf(kErrorHeader, "", "elbow cm", "wrist cm", "upper deg", "angle deg");
-    for (const auto& [label, sum] : by_motion) printErrors(label.c_str(), mean(sum));
-    for (const auto speed : sim::kAllSpeeds) {
-      const std::string label = "speed " + std::string(sim::speedName(speed));
-      printErrors(label.c_str(), mean(by_speed[std::string(sim::speedName(speed))]));
-    }
-    printErrors("all trials", mean(all));
-  }
-  std::printf("\n%-34s %8.2f %8.2f   (Section IV, against Xsens MVN)\n", "paper's reported RMSE", 4.0, 10.0);
   return 0;
 }
 

@@ -30,6 +30,7 @@ const std::vector<Command>& commands() {
        "usage: armtracker bench broad DIR [--filter NAME]... [--params FILE]\n"
        "       armtracker bench arm [--filter NAME]... [--params FILE] [--upper-arm M] [--forearm M]\n"
        "                            [--side right|left] [--lever-arm on|off] [--seeds N]\n"
+       "                            [--suite clean|disturbed|hard-iron]\n"
        "\n"
        "Runs each filter (default: robust, paper, madgwick) over every trial CSV in DIR (the\n"
        "BROAD benchmark, Laidig et al. 2021) and prints per-trial and mean total / heading /\n"
@@ -37,7 +38,12 @@ const std::vector<Command>& commands() {
        "bench arm tracks the fixed simulated suite (every motion x speed x seeds 1..N, default N = 2,\n"
        "20 s each) with each filter (default: robust, paper) and prints elbow / wrist RMSE (cm),\n"
        "upper-arm and elbow-angle RMSE (deg) per motion, per speed and overall, beside the\n"
-       "paper's 4 / 10 cm.\n"
+       "paper's 4 / 10 cm. --suite hard-iron is that suite with 3 uT of hard iron the tracking is\n"
+       "not told of. --suite disturbed runs 16 fixed trials (35-37 s), each with one magnetic\n"
+       "disturbance that turns the field's heading at a nearly constant norm (5-40 uT, 0.2-2 s\n"
+       "ramps, 1.5-20 s or staying; some with trunk sway and hard iron up to 5 uT) and prints per\n"
+       "trial and in the mean the elbow / wrist RMSE and the heading deflection (deg): its peak\n"
+       "during the disturbance and what is left 1, 2 and 5 s after it has gone (and at the end).\n"
        "\n",
        runBench},
       {"simulate", "write a simulated arm-motion recording with its truth",
@@ -52,7 +58,8 @@ const std::vector<Command>& commands() {
        "orientation in the T-pose frame G, elbow angle, elbow and wrist positions. Defaults: medium,\n"
        "30 s, seed 1, upper arm 0.30 m, forearm 0.25 m. --sensor-params overrides the sensor model\n"
        "('name = value' lines naming SensorModelParams fields; mag_disturbance = START DURATION X Y Z\n"
-       "adds an episode).\n"
+       "[RAMP] adds an episode: a field (uT, in G) from START for DURATION s, or 'stays' to the end,\n"
+       "rising and falling over RAMP s, default 0, at most DURATION/2).\n"
        "With --exercise a simulated patient does the exercise (docs/exercises.md): reach touches the\n"
        "targets that `exercise reach --seed N --level N` places (the same seed and level), paced by that\n"
        "scorer's logic on its own arm (reaction time, minimum-jerk reaches, some overshoot and\n"

@@ -291,6 +291,39 @@ TEST_CASE("cli: bench arm prints the suite's errors beside the paper's") {
   CHECK(bad_seeds.output.find("--seeds: expected a whole number in [1, 100]") != std::string::npos);
 }
 
+TEST_CASE("cli: bench arm --suite disturbed prints each trial's heading deflection, hard-iron the clean table") {
+  const Result r = run("bench arm --suite disturbed --filter madgwick");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(r.output.find("arm suite disturbed: 16 trials") != std::string::npos);
+  CHECK(r.output.find("worst +5 s:") != std::string::npos);
+  CHECK(r.output.find("stays") != std::string::npos);
+  // Madgwick's filter follows the magnetometer fully, so the mean peak must be about the
+  // field's turn, atan(m / 24 µT) for m = 5..40 µT (12°..59°): a disturbance lost on its way
+  // to the readings, or a metric that missed it, would give a fraction of a degree.
+  std::istringstream lines(r.output);
+  std::string line;
+  double mean_peak_deg = -1.0;
+  while (std::getline(lines, line)) {
+    if (line.rfind("mean ", 0) != 0) continue;
+    std::istringstream words(line);
+    std::string label;
+    double elbow_cm = 0, wrist_cm = 0;
+    words >> label >> elbow_cm >> wrist_cm >> mean_peak_deg;
+  }
+  CHECK(mean_peak_deg > 15.0);
+  const Result iron = run("bench arm --suite hard-iron --filter robust");
+  CHECK(iron.status == 0);
+  CHECK(iron.output.find("arm suite hard-iron (3 uT, uncalibrated): 12 motions x 3 speeds x 2 seeds") != std::string::npos);
+  CHECK(iron.output.find("all trials") != std::string::npos);
+  const Result bad_suite = run("bench arm --suite noisy");
+  CHECK(bad_suite.status == 2);
+  CHECK(bad_suite.output.find("suite 'noisy' is unknown, expected one of: clean, disturbed, hard-iron") != std::string::npos);
+  const Result seeds = run("bench arm --suite disturbed --seeds 3");
+  CHECK(seeds.status == 2);
+  CHECK(seeds.output.find("--seeds goes with --suite clean or hard-iron") != std::string::npos);
+}
+
 TEST_CASE("cli: --lever-arm off tracks with the T-pose alignment alone, and differs from on") {
   TempDir dir;
   const fs::path rec = dir / "rec.csv";
