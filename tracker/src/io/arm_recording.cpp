@@ -1,5 +1,7 @@
 #include "armtracker/io/arm_recording.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -16,7 +18,69 @@ namespace {
 constexpr std::string_view kTruthPositionColumns[] = {"true_elbow_deg", "true_elbow_x", "true_elbow_y", "true_elbow_z",
                                                       "true_wrist_x",   "true_wrist_y", "true_wrist_z"};
 
+constexpr std::string_view kYawResetWord = "yaw_reset";
+constexpr std::string_view kYawResetTime = "t_s=";
+
+bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+std::string_view trimmed(std::string_view text) {
+  while (!text.empty() && isBlank(text.front())) text.remove_prefix(1);
+  while (!text.empty() && isBlank(text.back())) text.remove_suffix(1);
+  return text;
+}
+
+// The "# yaw_reset t_s=T" lines (arm_recording.hpp), in file order.
+std::vector<double> parseYawResets(std::string_view text, std::string_view display_name) {
+  std::vector<double> times;
+  std::size_t line_number = 0;
+  while (!text.empty()) {
+    const std::size_t end = text.find('\n');
+    std::string_view line = trimmed(text.substr(0, end));
+    text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
+    ++line_number;
+    if (line.empty() || line.front() != '#') continue;
+    line = trimmed(line.substr(1));
+    if (line.substr(0, kYawResetWord.size()) != kYawResetWord) continue;
+    std::string_view rest = line.substr(kYawResetWord.size());
+    if (!rest.empty() && !isBlank(rest.front())) continue;  // another word that starts alike
+    rest = trimmed(rest);
+    double t_s = 0.0;
+    const char* first = rest.data() + std::min(rest.size(), kYawResetTime.size());
+    const auto [at, error] = std::from_chars(first, rest.data() + rest.size(), t_s);
+    if (rest.substr(0, kYawResetTime.size()) != kYawResetTime || error != std::errc() ||
+        at != rest.data() + rest.size() || !std::isfinite(t_s)) {
+      throw CsvError(std::string(display_name), line_number, 0, "",
+                     "a yaw_reset comment without a usable time: '" + std::string(line) + "'",
+                     "'# yaw_reset t_s=SECONDS' with a finite number of seconds");
+    }
+    times.push_back(t_s);
+  }
+  return times;
+}
+
 }  // namespace
+
+std::string yawResetLine(double t_s) {
+  std::string line = "# ";
+  line += kYawResetWord;
+  line += ' ';
+  line += kYawResetTime;
+  appendCsvNumber(line, t_s);
+  line += '\n';
+  return line;
+}
+
+std::vector<std::size_t> yawResetSamples(const ArmRecording& recording) {
+  std::vector<std::size_t> indices;
+  for (const double t_s : recording.yaw_reset_t_s) {
+    const auto at = std::find_if(recording.samples.begin(), recording.samples.end(),
+                                 [t_s](const ImuSample& s) { return s.t_s >= t_s; });
+    if (at != recording.samples.end()) indices.push_back(static_cast<std::size_t>(at - recording.samples.begin()));
+  }
+  std::sort(indices.begin(), indices.end());
+  indices.erase(std::unique(indices.begin(), indices.end()), indices.end());
+  return indices;
+}
 
 void writeArmRecording(const std::filesystem::path& file, const ArmRecording& r) {
   const std::size_t n = r.samples.size();
@@ -35,8 +99,13 @@ void writeArmRecording(const std::filesystem::path& file, const ArmRecording& r)
   }
   text += '\n';
   text.reserve(n * 220);
+  // Each reset's line goes before the row it applies at; those after the last sample at the end.
+  std::vector<double> resets = r.yaw_reset_t_s;
+  std::sort(resets.begin(), resets.end());
+  auto next_reset = resets.begin();
   for (std::size_t i = 0; i < n; ++i) {
     const ImuSample& s = r.samples[i];
+    for (; next_reset != resets.end() && *next_reset <= s.t_s; ++next_reset) text += yawResetLine(*next_reset);
     appendCsvNumber(text, s.t_s);
     for (const Eigen::Vector3d* v : {&s.gyro_sensor_rad_s, &s.accel_sensor_mps2, &s.mag_sensor_ut}) {
       for (int k = 0; k < 3; ++k) appendCsvNumber(text += ',', (*v)(k));
@@ -53,6 +122,7 @@ void writeArmRecording(const std::filesystem::path& file, const ArmRecording& r)
     }
     text += '\n';
   }
+  for (; next_reset != resets.end(); ++next_reset) text += yawResetLine(*next_reset);
   writeTextFile(file, text);
 }
 
@@ -101,6 +171,7 @@ ArmRecording parseArmRecording(std::string_view text, std::string_view display_n
       t.wrist_G_m = {col("true_wrist_x")[i], col("true_wrist_y")[i], col("true_wrist_z")[i]};
     }
   }
+  out.yaw_reset_t_s = parseYawResets(text, display_name);
   return out;
 }
 

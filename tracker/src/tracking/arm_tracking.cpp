@@ -142,6 +142,36 @@ ImuSample calibratedSample(const ImuSample& sample, const ArmTrackingParams& par
   return out;
 }
 
+double headingAboutVertical_rad(const Eigen::Quaterniond& q) {
+  if (q.w() == 0.0 && q.z() == 0.0) return 0.0;
+  // q and −q are one rotation: the twist of −q is the same turn, so fold into (−π, π].
+  const double heading_rad = 2.0 * std::atan2(q.z(), q.w());
+  if (heading_rad > kPi) return heading_rad - 2.0 * kPi;
+  if (heading_rad <= -kPi) return heading_rad + 2.0 * kPi;
+  return heading_rad;
+}
+
+void OutputFrame::setReference(const Eigen::Quaterniond& q_imu_tpose_from_enu, const Eigen::Quaterniond& m_arm_from_imu) {
+  q_imu_tpose_from_enu_ = q_imu_tpose_from_enu;
+  m_arm_from_imu_ = m_arm_from_imu;
+  q_G_from_G0_.setIdentity();
+}
+
+Eigen::Quaterniond OutputFrame::upperArmInG(const Eigen::Quaterniond& q_enu_from_imu) const {
+  return (q_G_from_G0_ * m_arm_from_imu_ * q_imu_tpose_from_enu_ * q_enu_from_imu * m_arm_from_imu_.conjugate())
+      .normalized();
+}
+
+void OutputFrame::resetHeading(const Eigen::Quaterniond& q_enu_from_imu) {
+  // In G0 the arm's heading is h0; the reset's G is G0 turned by h0 about the vertical, so
+  // Y = R_z(−h0) whatever earlier resets made it (a heading about z adds under R_z).
+  const Eigen::Quaterniond q_G0_from_upperarm =
+      (m_arm_from_imu_ * q_imu_tpose_from_enu_ * q_enu_from_imu * m_arm_from_imu_.conjugate()).normalized();
+  // A twist too small to normalise (a half turn about a horizontal axis) has no heading.
+  if (std::hypot(q_G0_from_upperarm.w(), q_G0_from_upperarm.z()) < 1e-9) return;
+  q_G_from_G0_ = Eigen::AngleAxisd(-headingAboutVertical_rad(q_G0_from_upperarm), Eigen::Vector3d::UnitZ());
+}
+
 ArmTrack trackRecording(const io::ArmRecording& recording, const ArmTrackingParams& params) {
   params.validate();
   const bool measured_angle = !recording.elbow_rad.empty();
@@ -199,11 +229,22 @@ ArmTrack trackRecording(const io::ArmRecording& recording, const ArmTrackingPara
           m_arm_from_imu;
     }
   }
+  OutputFrame frame;
+  frame.setReference(q_imu_tpose_from_enu, m_arm_from_imu);
+  const std::vector<std::size_t> resets = io::yawResetSamples(recording);
+  auto next_reset = resets.begin();
   track.t_s.reserve(n);
   track.q_G_from_upperarm.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Quaterniond q =
-        (m_arm_from_imu * q_imu_tpose_from_enu * q_enu_from_imu[i] * m_arm_from_imu.conjugate()).normalized();
+    if (next_reset != resets.end() && *next_reset == i) {
+      ++next_reset;
+      // Live, a reset before G is fixed finds no frame to turn (LiveArmTracker): the same here.
+      if (i >= track.reference_index) {
+        frame.resetHeading(q_enu_from_imu[i]);
+        track.yaw_reset_indices.push_back(i);
+      }
+    }
+    const Eigen::Quaterniond q = frame.upperArmInG(q_enu_from_imu[i]);
     const double elbow = measured_angle ? recording.elbow_rad[i]
                                         : calibration::elbowAngle_rad(params.pot, static_cast<double>(recording.pot_raw[i]));
     const ArmPose pose = armPose(q, elbow, params.geometry);

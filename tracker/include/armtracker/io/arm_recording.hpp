@@ -14,8 +14,19 @@
 //   true_wrist_x, _y, _z       true wrist position in G, m (optional)
 //
 // G is the paper's frame (Fig. 1): the upper-arm frame during the initial T-pose.
+//
+// Yaw resets (docs/tracking.md, "Yaw reset") are comment lines, so that a reader that does not
+// know them (csv_table.hpp skips '#' lines) reads the samples as before and an old recording is
+// a recording without resets:
+//   # yaw_reset t_s=12.34
+// anywhere after the header; t_s is on the t column's clock, written exactly (appendCsvNumber).
+// The reset applies at the first sample with t ≥ t_s (yawResetSamples); the writers put the
+// line just before that sample's row.
 #include <Eigen/Geometry>
+#include <cstddef>
 #include <filesystem>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "armtracker/io/imu_csv.hpp"
@@ -34,7 +45,16 @@ struct ArmRecording {
   std::vector<int> pot_raw;          // one per sample, or empty
   std::vector<double> elbow_rad;     // measured flexion, one per sample, or empty
   std::vector<ArmTruth> truth;       // one per sample, or empty (all truth columns or none)
+  // Times of the yaw resets, s on the t column's clock, in file order; empty = none.
+  std::vector<double> yaw_reset_t_s;
 };
+
+// The comment line of a yaw reset at t_s, with its '\n': "# yaw_reset t_s=12.34\n".
+std::string yawResetLine(double t_s);
+
+// The samples at which the recording's yaw resets apply, ascending, each once: for each time,
+// the first sample with t ≥ it; a time after the last sample applies to none.
+std::vector<std::size_t> yawResetSamples(const ArmRecording& recording);
 
 // Throws std::invalid_argument if the per-sample vectors that are not empty differ in length
 // from samples, and std::runtime_error naming the file if it cannot be written.
@@ -42,8 +62,8 @@ void writeArmRecording(const std::filesystem::path& file, const ArmRecording& re
 
 // Reads a recording; the IMU columns are required (readImuCsv's rules), the rest optional.
 // Throws CsvError naming file, line and column for a malformed or incomplete file: a
-// pot_raw that is not a whole number in [0, 65535], a partial set of truth columns, or a truth
-// quaternion that is not unit.
+// pot_raw that is not a whole number in [0, 65535], a partial set of truth columns, a truth
+// quaternion that is not unit, or a yaw_reset comment without a finite t_s.
 ArmRecording readArmRecording(const std::filesystem::path& file);
 // The same, for text already in memory; `display_name` stands for the file in errors.
 ArmRecording parseArmRecording(std::string_view text, std::string_view display_name);
