@@ -23,6 +23,7 @@ io::RecordRow recordRow(const pipeline::ArmState& state, const pipeline::RawSamp
   row.est_elbow_G_m = state.elbow_G_m;
   row.est_wrist_G_m = state.wrist_G_m;
   row.status = static_cast<int>(state.status);
+  row.yaw_reset = state.yaw_reset;
   return row;
 }
 

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "armtracker/conventions.hpp"
+#include "armtracker/io/arm_recording.hpp"
 #include "armtracker/io/text_file.hpp"
 
 namespace armtracker::io {
@@ -170,6 +171,10 @@ void Recorder::writeRows(const std::vector<RecordRow>& rows) {
     if (!pot_ok || (with_elbow_ && !r.elbow_measured_rad)) {
       ++rejected;
       continue;
+    }
+    if (r.yaw_reset) {
+      ok = emit(yawResetLine(r.t_s), false);
+      if (!ok) break;
     }
     formatRow(r);
     ok = emit(line_, true);

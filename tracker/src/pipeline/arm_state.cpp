@@ -49,6 +49,9 @@ Words pack(const ArmState& s) {
           word(s.wrist_G_m.z()),
           static_cast<std::uint64_t>(s.tpose_status),
           word(s.upper_arm_elevation_rad),
+          s.yaw_resets,
+          static_cast<std::uint64_t>(s.yaw_reset),
+          word(s.last_yaw_reset_t_s),
           word(s.arrival_time),
           word(s.publish_time)};
 }
@@ -65,8 +68,11 @@ ArmState unpack(const Words& w) {
   s.wrist_G_m = Eigen::Vector3d(number(w[15]), number(w[16]), number(w[17]));
   s.tpose_status = static_cast<calibration::TPoseWindowStatus>(w[18]);
   s.upper_arm_elevation_rad = number(w[19]);
-  s.arrival_time = timePoint(w[20]);
-  s.publish_time = timePoint(w[21]);
+  s.yaw_resets = w[20];
+  s.yaw_reset = w[21] != 0;
+  s.last_yaw_reset_t_s = number(w[22]);
+  s.arrival_time = timePoint(w[23]);
+  s.publish_time = timePoint(w[24]);
   return s;
 }
 

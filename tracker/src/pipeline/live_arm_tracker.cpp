@@ -30,8 +30,9 @@ void LiveArmTracker::reset() {
   filter_->reset();
   reference_set_ = params_.init != InitMode::kTPose;
   if (search_) search_->reset();
-  m_arm_from_imu_.setIdentity();
-  q_imu_tpose_from_enu_.setIdentity();
+  frame_ = OutputFrame{};
+  yaw_resets_ = 0;
+  last_yaw_reset_t_s_ = std::numeric_limits<double>::quiet_NaN();
   elbow_rad_ = 0.0;
 }
 
@@ -41,11 +42,16 @@ ArmState LiveArmTracker::update(const RawSample& sample) {
   filter_->update(calibrated);
   const Eigen::Quaterniond q_enu_from_imu = filter_->orientation();
   if (!reference_set_ && (!search_ || search_->push(calibrated))) {
-    // q_G_from_arm(t) = M ⊗ q_tpose⁻¹ ⊗ q_enu_from_imu(t) ⊗ M⁻¹ (tracking/arm_tracking.cpp),
     // M from the accepted window's mean specific force, as trackRecording takes it.
-    q_imu_tpose_from_enu_ = q_enu_from_imu.conjugate();
-    if (search_) m_arm_from_imu_ = tiltAlignment(tposeMeans(search_->window()));
+    frame_.setReference(q_enu_from_imu.conjugate(),
+                        search_ ? tiltAlignment(tposeMeans(search_->window())) : Eigen::Quaterniond::Identity());
     reference_set_ = true;
+  }
+  const bool yaw_reset = sample.yaw_reset && reference_set_;
+  if (yaw_reset) {
+    frame_.resetHeading(q_enu_from_imu);
+    ++yaw_resets_;
+    last_yaw_reset_t_s_ = t_s;
   }
   if (sample.elbow_rad) {
     elbow_rad_ = *sample.elbow_rad;
@@ -56,10 +62,12 @@ ArmState LiveArmTracker::update(const RawSample& sample) {
   state.t_s = t_s;
   state.q_enu_from_imu = q_enu_from_imu;
   state.elbow_rad = elbow_rad_;
+  state.yaw_resets = yaw_resets_;
+  state.yaw_reset = yaw_reset;
+  state.last_yaw_reset_t_s = last_yaw_reset_t_s_;
   if (reference_set_) {
     state.status = TrackingStatus::kTracking;
-    state.q_G_from_upperarm =
-        (m_arm_from_imu_ * q_imu_tpose_from_enu_ * q_enu_from_imu * m_arm_from_imu_.conjugate()).normalized();
+    state.q_G_from_upperarm = frame_.upperArmInG(q_enu_from_imu);
   } else {
     state.status = TrackingStatus::kInitialising;
     state.q_G_from_upperarm = Eigen::Quaterniond::Identity();

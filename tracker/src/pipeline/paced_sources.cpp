@@ -191,6 +191,8 @@ ReplaySource::ReplaySource(io::ArmRecording recording, std::string name, std::sh
     throw std::invalid_argument(name_ + ": no elbow_deg or pot_raw column, so no elbow angle to track");
   }
   control_->duration_s_.store(recording_.samples.back().t_s - recording_.samples.front().t_s);
+  yaw_reset_at_.assign(recording_.samples.size(), false);
+  for (const std::size_t i : io::yawResetSamples(recording_)) yaw_reset_at_[i] = true;
   seen_seek_generation_ = control_->seek_generation_.load();
   if (validSpeed(control_->speed())) pacer_.setSpeed(control_->speed());
   stats_.connected = true;
@@ -241,6 +243,7 @@ SourceResult ReplaySource::next(RawSample& out, std::chrono::milliseconds timeou
   if (!recording_.pot_raw.empty()) out.pot_counts = static_cast<double>(recording_.pot_raw[position_]);
   if (!recording_.truth.empty()) out.truth = recording_.truth[position_];
   out.restart = restart_next_;
+  out.yaw_reset = yaw_reset_at_[position_];
   restart_next_ = false;
   out.arrival_time = Clock::now();
   control_->position_s_.store(samples[position_].t_s - t_first_s);

@@ -265,6 +265,7 @@ void Pipeline::work(SampleSource& source) {
       resets_before += tracker.divergenceResets();
       tracker.reset();
     }
+    if (yaw_reset_requested_.exchange(false)) sample.yaw_reset = true;
     ArmState state = tracker.update(sample);
     state.sample_counter = shared_->samples.load(std::memory_order_relaxed) + 1;
     state.arrival_time = sample.arrival_time;

@@ -13,8 +13,10 @@
 //   status                               tracking status code (0 no data, 1 initialising,
 //                                        2 tracking, 3 link lost, 4 failed; pose_datagram.hpp)
 //   link_lost_frames, link_crc_failures  the link's running counters
-// preceded by one '#' comment line naming the format. Numbers are written exactly
-// (appendCsvNumber: shortest text that reads back bit for bit).
+// preceded by one '#' comment line naming the format. A row whose sample was a yaw reset
+// (RecordRow::yaw_reset) is preceded by its "# yaw_reset t_s=T" line (arm_recording.hpp), so
+// `track --in` and a replay of the file re-align G at the same sample. Numbers are written
+// exactly (appendCsvNumber: shortest text that reads back bit for bit).
 //
 // Crash safety. append() only queues the row (a mutex held for a vector push); a writer
 // thread formats the rows and hands them to the kernel with write(2) at least every
@@ -58,6 +60,7 @@ struct RecordRow {
   Eigen::Vector3d est_elbow_G_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d est_wrist_G_m = Eigen::Vector3d::Zero();
   int status = 0;  // tracking status code (header)
+  bool yaw_reset = false;  // the tracker re-aligned G's heading at this sample (ArmState::yaw_reset)
   std::uint64_t link_lost_frames = 0;
   std::uint64_t link_crc_failures = 0;
 };

@@ -13,6 +13,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "armtracker/calibration/tpose.hpp"
@@ -51,6 +52,11 @@ struct ArmState {
   // otherwise. With kNotHorizontal, the upper arm's elevation above horizontal, rad (< 0 below).
   calibration::TPoseWindowStatus tpose_status = calibration::TPoseWindowStatus::kOk;
   double upper_arm_elevation_rad = 0.0;
+  // Yaw resets (RawSample::yaw_reset) that re-aligned G in this run (since the tracker's last
+  // reset()), whether this sample was one, and the sample time of the last, s (NaN: none).
+  std::uint64_t yaw_resets = 0;
+  bool yaw_reset = false;
+  double last_yaw_reset_t_s = std::numeric_limits<double>::quiet_NaN();
   // When the sample's last byte reached this process, and when this state was published
   // (steady_clock). The viewer reports now − arrival_time as the sample's age at submit time.
   Clock::time_point arrival_time{};
@@ -60,7 +66,7 @@ struct ArmState {
 // A seqlock holding one ArmState. write() from one thread; read() from any.
 class StateSlot {
  public:
-  static constexpr std::size_t kWords = 22;  // ArmState's fields, one 64-bit word each
+  static constexpr std::size_t kWords = 25;  // ArmState's fields, one 64-bit word each
   void write(const ArmState& state);
   // Copies a consistent state; false if the writer was inside write() on every one of
   // max_attempts tries (the caller keeps its previous copy).

@@ -1,8 +1,8 @@
 #pragma once
 // Whole-arm tracking one sample at a time: the live form of trackRecording()
 // (tracking/arm_tracking.hpp), with the same filter, T-pose reference, tilt alignment and
-// kinematics, so a live run and `armtracker track` on the same samples give the same states
-// once the T-pose window is over (tested to 1e-12).
+// kinematics, and the same yaw resets (OutputFrame), so a live run and `armtracker track` on the
+// same samples give the same states once the T-pose window is over (tested to 1e-12).
 //
 // The batch code fixes the reference at the end of the T-pose window and applies it to the
 // window's own samples afterwards; live, those samples are reported as kInitialising with the
@@ -10,6 +10,8 @@
 // Both take the first window that is a still T-pose (TPoseWindowSearch): a run that starts
 // moving, or with the arm hanging, keeps waiting, each state saying why (ArmState::tpose_status).
 #include <Eigen/Geometry>
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -26,7 +28,10 @@ class LiveArmTracker {
   // Validates params (throws std::invalid_argument).
   explicit LiveArmTracker(const ArmTrackingParams& params);
   // One sample → the state (sample_counter and time stamps are left to the caller). A
-  // sample with neither pot_counts nor elbow_rad keeps the previous elbow angle.
+  // sample with neither pot_counts nor elbow_rad keeps the previous elbow angle. A sample with
+  // yaw_reset re-aligns G's heading from itself on (OutputFrame::resetHeading), as
+  // trackRecording does for a recording's reset at that sample; before G is fixed (while
+  // kInitialising) it does nothing: the T-pose about to be measured defines the heading anyway.
   ArmState update(const RawSample& sample);
   void reset();  // a new run: new filter state, new T-pose window
   const RejectionCounts& rejections() const { return filter_->rejections(); }
@@ -47,8 +52,9 @@ class LiveArmTracker {
   bool reference_set_ = false;
   // With kTPose and a window (tpose_alignment_s > 0); empty otherwise.
   std::optional<TPoseWindowSearch> search_;
-  Eigen::Quaterniond m_arm_from_imu_ = Eigen::Quaterniond::Identity();
-  Eigen::Quaterniond q_imu_tpose_from_enu_ = Eigen::Quaterniond::Identity();
+  OutputFrame frame_;  // G, as trackRecording maps into it
+  std::uint64_t yaw_resets_ = 0;
+  double last_yaw_reset_t_s_ = std::numeric_limits<double>::quiet_NaN();
   double elbow_rad_ = 0.0;
 };
 

@@ -36,7 +36,7 @@
 // control) with a std::shared_ptr<ReplayControl> the UI keeps for speed, pause and seek.
 //
 // Thread safety: start(), stop() and the destructor from one controlling thread; latest(),
-// history(), historySeconds(), stats(), finished() from any thread at any time.
+// history(), historySeconds(), stats(), finished(), requestYawReset() from any thread at any time.
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -125,6 +125,11 @@ class Pipeline {
   // submission's version; appliedFilterConfigVersion() reaches it once the worker took it.
   std::uint64_t submitFilterConfig(const FilterConfig& config) { return tuning_->submit(config); }
   std::uint64_t appliedFilterConfigVersion() const { return tuning_->appliedVersion(); }
+  // A yaw reset (the viewer's button or key: "the arm is in the T-pose now"), from any thread:
+  // the worker marks the next sample (RawSample::yaw_reset), so the tracker re-aligns G's
+  // heading there and the recorder, through on_state, records it. Requests made before that
+  // sample are one reset. The states say when it happened (ArmState::yaw_resets).
+  void requestYawReset() { yaw_reset_requested_.store(true); }
   // The newest max_items per-sample filter diagnostics, oldest first.
   std::size_t diagnostics(std::vector<FilterDiagnosticsSample>& out, std::size_t max_items) const {
     return tuning_->diagnostics(out, max_items);
@@ -141,6 +146,7 @@ class Pipeline {
   std::thread supervisor_;
   std::atomic<bool> stop_requested_{false};
   std::atomic<bool> finished_{false};
+  std::atomic<bool> yaw_reset_requested_{false};
 };
 
 }  // namespace armtracker::pipeline

@@ -42,6 +42,10 @@ struct RawSample {
   // First sample of a new run (a loop of the simulator, a seek, a tracker that restarted its
   // clock): the worker starts tracking afresh, with a new T-pose window.
   bool restart = false;
+  // A yaw reset at this sample: the arm is in the T-pose, so the tracker re-aligns G's heading
+  // (tracking/arm_tracking.hpp, OutputFrame). Set by the worker for the viewer's request
+  // (Pipeline::requestYawReset) and by a replay for the resets its file records.
+  bool yaw_reset = false;
   Clock::time_point arrival_time{};     // when the sample (its last byte) reached this process
   // What the arm really did, where the source knows it (the simulator; a replayed recording
   // with truth columns), in the T-pose frame G: for the error plots against the estimate.
@@ -211,6 +215,8 @@ class ReplaySource final : public SampleSource {
   std::shared_ptr<ReplayControl> control_;
   bool loop_;
   std::size_t position_ = 0;
+  // Per sample: the file records a yaw reset there (io::yawResetSamples).
+  std::vector<bool> yaw_reset_at_;
   std::uint64_t seen_seek_generation_ = 0;
   // After a seek: deliver unpaced up to this recording time.
   double catch_up_until_s_ = -std::numeric_limits<double>::infinity();
