@@ -19,10 +19,11 @@ namespace armtracker::cli {
 
 int runExport(const std::vector<std::string>& words) {
   std::vector<std::string> options = kTrackingOptions;
-  options.insert(options.end(), {"--in", "--out", "--format", "--fps"});
+  options.insert(options.end(), {"--in", "--out", "--format", "--fps", kYawResetOption});
   const Args args(words, options, {});
   if (args.helpRequested()) {
     printUsage("export", SharedOptions::kTracking);
+    std::printf("%s", kYawResetHelp);
     return 0;
   }
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
@@ -44,13 +45,14 @@ int runExport(const std::vector<std::string>& words) {
   if (args.has("--fps") && !(fps >= 1.0 && fps <= 1000.0)) {
     throw UsageError("--fps: " + *args.value("--fps") + ", expected frames per second in [1, 1000]");
   }
-  const io::ArmRecording recording = io::readArmRecording(in);
+  io::ArmRecording recording = io::readArmRecording(in);
   if (recording.elbow_rad.empty() && recording.pot_raw.empty()) {
     throw UsageError(in + ": no elbow_deg or pot_raw column, so no elbow angle to track");
   }
   if (recording.samples.size() < 2) {
     throw UsageError(in + ": " + std::to_string(recording.samples.size()) + " samples, expected at least 2");
   }
+  addYawResetsFromArgs(args, recording, in);
   const ArmTrack track = trackRecordingFile(recording, params, in);
   const double frame_time_s = fps > 0.0 ? 1.0 / fps : exports::medianSampleInterval_s(track);
   if (format == "bvh") {
@@ -62,6 +64,7 @@ int runExport(const std::vector<std::string>& words) {
   }
   std::fprintf(stderr, "%s: %zu samples tracked -> %s (%s)\n%s: %s\n", in.c_str(), recording.samples.size(),
                out.c_str(), format.c_str(), in.c_str(), leverArmSummary(track).c_str());
+  if (const std::string resets = yawResetSummary(track); !resets.empty()) std::fprintf(stderr, "%s: %s\n", in.c_str(), resets.c_str());
   return 0;
 }
 

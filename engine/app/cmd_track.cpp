@@ -118,18 +118,19 @@ int trackDevice(const Args& args, const ArmTrackingParams& tracking) {
 
 int runTrack(const std::vector<std::string>& words) {
   std::vector<std::string> options = kTrackingOptions;
-  options.insert(options.end(), {"--in", "--out", "--device", "--seconds"});
+  options.insert(options.end(), {"--in", "--out", "--device", "--seconds", kYawResetOption});
   options.insert(options.end(), kDeviceOptions.begin(), kDeviceOptions.end());
   const Args args(words, options, {});
   if (args.helpRequested()) {
     printUsage("track", SharedOptions::kTracking);
-    std::printf("device options (with --device):\n%s", kDeviceOptionsHelp);
+    std::printf("with --in:\n%sdevice options (with --device):\n%s", kYawResetHelp, kDeviceOptionsHelp);
     return 0;
   }
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
   const ArmTrackingParams params = trackingParamsFromArgs(args);
   if (args.has("--device")) {
     if (args.has("--in")) throw UsageError("--in and --device: give one input");
+    if (args.has(kYawResetOption)) throw UsageError(kYawResetOption + " goes with --in (a recording's time)");
     return trackDevice(args, params);
   }
   for (const std::string& option : kDeviceOptions) {
@@ -138,28 +139,34 @@ int runTrack(const std::vector<std::string>& words) {
   if (args.has("--seconds")) throw UsageError("--seconds goes with --device");
   const std::string in = args.required("--in");
   const std::string out = args.required("--out");
-  const io::ArmRecording recording = io::readArmRecording(in);
+  io::ArmRecording recording = io::readArmRecording(in);
   if (recording.elbow_rad.empty() && recording.pot_raw.empty()) {
     throw UsageError(in + ": no elbow_deg or pot_raw column, so no elbow angle to track");
   }
+  addYawResetsFromArgs(args, recording, in);
   const ArmTrack track = trackRecordingFile(recording, params, in);
   io::writeArmTrackCsv(out, track);
   std::fprintf(stderr, "%s: %zu samples tracked -> %s\n%s: %s\n", in.c_str(), recording.samples.size(), out.c_str(),
                in.c_str(), leverArmSummary(track).c_str());
+  if (const std::string resets = yawResetSummary(track); !resets.empty()) std::fprintf(stderr, "%s: %s\n", in.c_str(), resets.c_str());
   return 0;
 }
 
 int runEvaluate(const std::vector<std::string>& words) {
-  const Args args(words, kTrackingOptions, {});
+  std::vector<std::string> options = kTrackingOptions;
+  options.push_back(kYawResetOption);
+  const Args args(words, options, {});
   if (args.helpRequested()) {
     printUsage("evaluate", SharedOptions::kTracking);
+    std::printf("%s", kYawResetHelp);
     return 0;
   }
   if (args.positional().size() != 1) throw UsageError("evaluate needs one recording");
   const ArmTrackingParams params = trackingParamsFromArgs(args);
   const std::string in = args.positional()[0];
-  const io::ArmRecording recording = io::readArmRecording(in);
+  io::ArmRecording recording = io::readArmRecording(in);
   if (recording.truth.empty()) throw UsageError(in + ": no truth columns (true_q_w.., true_elbow_x.., ...)");
+  addYawResetsFromArgs(args, recording, in);
   const ArmTrack track = trackRecordingFile(recording, params, in);
   const ArmErrors e = armErrors(track, recording);
   std::printf("%s\n", leverArmSummary(track).c_str());

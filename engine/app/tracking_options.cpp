@@ -1,5 +1,7 @@
 #include "tracking_options.hpp"
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -34,6 +36,23 @@ ArmTrackingParams trackingParamsFromArgs(const Args& args) {
   return p;
 }
 
+void addYawResetsFromArgs(const Args& args, io::ArmRecording& recording, const std::string& path) {
+  for (const std::string& text : args.values(kYawResetOption)) {
+    double t_s = 0.0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), t_s);
+    const bool number = error == std::errc{} && end == text.data() + text.size() && std::isfinite(t_s);
+    const double first_s = recording.samples.empty() ? 0.0 : recording.samples.front().t_s;
+    const double last_s = recording.samples.empty() ? 0.0 : recording.samples.back().t_s;
+    if (!number || recording.samples.empty() || t_s < first_s || t_s > last_s) {
+      char expected[160];
+      std::snprintf(expected, sizeof expected, "a time in seconds within %s's samples, %g to %g s", path.c_str(),
+                    first_s, last_s);
+      throw UsageError(kYawResetOption + ": '" + text + "', expected " + expected);
+    }
+    recording.yaw_reset_t_s.push_back(t_s);
+  }
+}
+
 std::string leverArmSummary(const ArmTrack& track) {
   if (!track.lever_arm) return "lever-arm alignment: off";
   const calibration::LeverArmFit& fit = *track.lever_arm;
@@ -49,6 +68,17 @@ std::string leverArmSummary(const ArmTrack& track) {
                   fit.lever_sensor_m.norm(), fit.samples);
   }
   return text;
+}
+
+std::string yawResetSummary(const ArmTrack& track) {
+  if (track.yaw_reset_indices.empty()) return "";
+  std::string line = "yaw reset: G re-aligned at ";
+  char text[64];
+  for (std::size_t k = 0; k < track.yaw_reset_indices.size(); ++k) {
+    std::snprintf(text, sizeof text, "%s%.2f s", k == 0 ? "" : ", ", track.t_s[track.yaw_reset_indices[k]]);
+    line += text;
+  }
+  return line;
 }
 
 ArmTrack trackRecordingFile(const io::ArmRecording& recording, const ArmTrackingParams& params, const std::string& path) {
