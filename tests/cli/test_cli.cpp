@@ -313,3 +313,47 @@ TEST_CASE("cli: --lever-arm off tracks with the T-pose alignment alone, and diff
   // The T-pose row is the identity either way; the motion after it is turned by the fit.
   CHECK(differing > 900);
 }
+
+TEST_CASE("cli: track --yaw-reset-at re-aligns G from that sample on, as the recording's own reset line does, and bad times exit 2") {
+  TempDir dir;
+  const fs::path rec = dir / "rec.csv";
+  REQUIRE(run("simulate --motion reach_up --speed medium --seconds 10 --seed 1 --out " + rec.string()).status == 0);
+  const fs::path plain = dir / "plain.csv", reset = dir / "reset.csv", recorded = dir / "recorded.csv";
+  REQUIRE(run("track --in " + rec.string() + " --lever-arm off --out " + plain.string()).status == 0);
+  const Result r = run("track --in " + rec.string() + " --lever-arm off --yaw-reset-at 6.5 --out " + reset.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(r.output.find("yaw reset: G re-aligned at 6.50 s") != std::string::npos);
+  // The same reset as a line in the recording (as the viewer's recorder writes it).
+  std::ifstream in(rec);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const fs::path rec_with_line = dir / "rec-reset.csv";
+  std::ofstream(rec_with_line) << text << "# yaw_reset t_s=6.5\n";
+  REQUIRE(run("track --in " + rec_with_line.string() + " --lever-arm off --out " + recorded.string()).status == 0);
+  std::ifstream a(plain), b(reset), c(recorded);
+  std::string line_a, line_b, line_c;
+  int rows = 0, differing_before = 0, differing_after = 0, differing_recorded = 0;
+  while (std::getline(a, line_a) && std::getline(b, line_b) && std::getline(c, line_c)) {
+    ++rows;
+    differing_recorded += line_b != line_c ? 1 : 0;
+    if (rows == 1) continue;  // the header
+    (std::stod(line_a) < 6.5 ? differing_before : differing_after) += line_a != line_b ? 1 : 0;
+  }
+  CHECK(rows == 1 + 1001);
+  CHECK(differing_before == 0);
+  CHECK(differing_after > 300);  // the arm's heading in G moved from 6.5 s on
+  CHECK(differing_recorded == 0);
+
+  CHECK(run("evaluate " + rec.string() + " --yaw-reset-at 0 --yaw-reset-at 7").status == 0);
+  CHECK(run("export --in " + rec.string() + " --format angles --yaw-reset-at 7 --out " + (dir / "a.csv").string()).status == 0);
+  for (const char* bad : {"99", "-1", "abc", "7s"}) {
+    const Result refused = run("track --in " + rec.string() + " --yaw-reset-at " + bad + " --out " + (dir / "x.csv").string());
+    INFO(refused.output);
+    CHECK(refused.status == 2);
+    CHECK(refused.output.find(std::string("--yaw-reset-at: '") + bad + "', expected a time in seconds within " +
+                              rec.string() + "'s samples, 0 to 10 s") != std::string::npos);
+  }
+  const Result with_device = run("track --device /dev/null --yaw-reset-at 1 --out " + (dir / "x.csv").string());
+  CHECK(with_device.status == 2);
+  CHECK(with_device.output.find("--yaw-reset-at goes with --in") != std::string::npos);
+}
