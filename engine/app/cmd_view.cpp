@@ -14,6 +14,7 @@
 #include "armtracker/pipeline/device_source.hpp"
 #include "armtracker/pipeline/pipeline.hpp"
 #include "armtracker/pipeline/sample_source.hpp"
+#include "armtracker/sim/sensor_params_io.hpp"
 #include "cli_args.hpp"
 #include "commands.hpp"
 #include "tracking_options.hpp"
@@ -31,7 +32,7 @@ int runView(const std::vector<std::string>& words) {
   std::vector<std::string> value_options = kTrackingOptions;
   value_options.insert(value_options.end(), kViewValueOptions.begin(), kViewValueOptions.end());
   value_options.insert(value_options.end(), {"--device", "--replay", "--speed", "--motion", "--motion-speed", "--seed",
-                                             "--seconds", "--frames", "--out", "--udp", "--vmc", "--vmc-mode", "--vmc-rate",
+                                             "--sensor-params", "--seconds", "--frames", "--out", "--udp", "--vmc", "--vmc-mode", "--vmc-rate",
                                              "--record", "--exercise", "--report", "--impairment", "--exercise-seconds",
                                              "--db"});
   value_options.insert(value_options.end(), kDeviceOptions.begin(), kDeviceOptions.end());
@@ -80,6 +81,16 @@ int runView(const std::vector<std::string>& words) {
     throw UsageError(e.what());
   }
   sim.motion.seed = static_cast<unsigned>(args.number("--seed", 1));
+  if (const auto file = args.value("--sensor-params")) {
+    // The simulator's sensor model, as `simulate --sensor-params` sets it (a magnetic
+    // disturbance for the heading badge, say): FILE:LINE errors are the command line's.
+    if (args.has("--device") || args.has("--replay")) throw UsageError("--sensor-params is the simulator's: not with --device or --replay");
+    try {
+      sim::loadSensorParams(*file, sim.sensors);
+    } catch (const std::runtime_error& e) {
+      throw UsageError(e.what());
+    }
+  }
   sim.motion.duration_s = 20.0;
   sim.geometry = params.geometry;
   sim.speed = args.number("--speed", 1.0);

@@ -65,7 +65,7 @@ const std::vector<Command>& commands() {
       {"track", "track the whole arm (filter + elbow angle + eqs. 5-8) over a recording",
        "usage: armtracker track --in REC.csv --out ARM.csv [--upper-arm M] [--forearm M]\n"
        "                        [--side right|left] [--init tpose|accmag] [--lever-arm on|off]\n"
-       "                        [--filter NAME] [--params FILE]\n"
+       "                        [--filter NAME] [--params FILE] [--yaw-reset-at T]...\n"
        "       armtracker track --device PATH [--seconds S] [device options] --out ARM.csv [options]\n"
        "\n"
        "Writes t,q_w,q_x,q_y,q_z,elbow_deg,elbow_x,elbow_y,elbow_z,wrist_x,wrist_y,wrist_z: metres,\n"
@@ -74,7 +74,9 @@ const std::vector<Command>& commands() {
        "--lever-arm on, the default, the accelerometer's lever arm over the whole recording its\n"
        "turn about the vertical, as far as the motion shows it) or ENU (--init accmag). The elbow\n"
        "angle is elbow_deg when the recording has it, else pot_raw with the potentiometer\n"
-       "calibration. Defaults: right arm, 0.30 m, 0.25 m, filter robust.\n"
+       "calibration. Defaults: right arm, 0.30 m, 0.25 m, filter robust. The recording's yaw resets\n"
+       "('# yaw_reset t_s=T' lines, as the viewer records its Yaw reset) and each --yaw-reset-at T turn G\n"
+       "about the vertical from that sample on, so the upper arm's heading there is the T-pose's (0).\n"
        "With --device it tracks live from a serial port (the tracker's dongle, or virtual-device) for S\n"
        "seconds (default 10) without a window, writes the samples after the T-pose window, and prints\n"
        "the link statistics (rate, lost frames, CRC failures, resyncs, reconnects, latency) on stderr,\n"
@@ -85,7 +87,7 @@ const std::vector<Command>& commands() {
        "\n",
        runTrack},
       {"evaluate", "track a recording that has truth and print the arm's errors",
-       "usage: armtracker evaluate REC.csv [track's options]\n"
+       "usage: armtracker evaluate REC.csv [track's options] [--yaw-reset-at T]...\n"
        "\n"
        "Prints elbow and wrist position RMSE (cm), upper-arm orientation RMSE (deg) and elbow\n"
        "angle RMSE (deg) against the recording's truth, beside the paper's 4 cm / 10 cm.\n"
@@ -93,7 +95,8 @@ const std::vector<Command>& commands() {
        runEvaluate},
       {"view", "the live viewer: a glTF human posed by the in-process filter (headless: a contact sheet)",
        "usage: armtracker view [--device PATH | --replay REC.csv | --motion NAME] [--motion-speed slow|medium|rapid]\n"
-       "                       [--seed N] [--speed X] [--seconds S] [--headless] [--frames N] [--out SHEET.png]\n"
+       "                       [--seed N] [--sensor-params FILE] [--speed X] [--seconds S] [--headless] [--frames N]\n"
+       "                       [--out SHEET.png]\n"
        "                       [--size WxH] [--model FILE.glb|.gltf] [--rig FILE] [--camera front|side|top|three-quarter]\n"
        "                       [--no-trails] [--no-gizmo] [--no-panels] [--record FILE.csv] [--udp HOST:PORT | --no-udp]\n"
        "                       [--vmc HOST:PORT [--vmc-mode non-normalised|normalised] [--vmc-rate HZ]]\n"
@@ -105,7 +108,9 @@ const std::vector<Command>& commands() {
        "Runs the tracker's pipeline (filter + elbow angle + eqs. 5-8 on a worker thread) and draws the\n"
        "tracked arm on a skinned human (default assets/models/human.glb) with the elbow and wrist trails.\n"
        "Sources: the built-in simulator (default: reach_forward, medium, seed 1, looping 20 s runs that\n"
-       "start with a 5 s T-pose; its person follows the calibration wizard's instructions), a\n"
+       "start with a 5 s T-pose; its person follows the calibration wizard's instructions; --sensor-params\n"
+       "FILE sets its sensor model as `simulate --sensor-params` does, e.g. mag_disturbance = 3 3 60 0 0 for a\n"
+       "60 uT field from 3 s to 6 s), a\n"
        "recording (--replay, looping; --speed X paces it), or a tracker on a\n"
        "serial port (--device, with the device options below; `armtracker virtual-device` makes one\n"
        "without hardware). The ImGui panels (calibration, tuning, device, recording, exercise) are docked at\n"
@@ -130,9 +135,12 @@ const std::vector<Command>& commands() {
        "history (as `exercise --patient` records it; --db FILE, default under $XDG_DATA_HOME), and the\n"
        "Exercise tab lists that patient's last sessions.\n"
        "Window: drag to orbit (left) or pan (right), wheel to zoom, 1-4 camera presets, T trails,\n"
-       "G sensor axes, P panels, Ctrl+plus / Ctrl+minus / Ctrl+0 text size (or A+ / A- at the tabs'\n"
+       "G sensor axes, Y yaw reset (the arm is in the T-pose now: G's heading is re-aligned, as the Device\n"
+       "tab's 'Yaw reset (arm in T-pose)' does, and recorded with --record), P panels, Ctrl+plus / Ctrl+minus / Ctrl+0 text size (or A+ / A- at the tabs'\n"
        "end), drag the panels' left edge to resize them, Esc quits; shaders in shaders/ reload when\n"
-       "saved. A status bar under the view shows the source, rate, link, fps and the sample's age.\n"
+       "saved. A status bar under the view shows the source, rate, link, fps and the sample's age; a\n"
+       "heading badge above it turns amber ('heading: gyro only') while the filter distrusts the\n"
+       "magnetometer, and the Device tab says why.\n"
        "\n",
        runView},
       {"screenshot", "render one frame headless (EGL) to a PNG: a given pose, or a recording at time T",
@@ -186,7 +194,7 @@ const std::vector<Command>& commands() {
       {"export", "track a recording and write it as BVH, glTF 2.0 animation or ISB joint angles",
        "usage: armtracker export --in REC.csv --format bvh|gltf|angles --out FILE [--upper-arm M] [--forearm M]\n"
        "                         [--side right|left] [--init tpose] [--lever-arm on|off] [--filter NAME]\n"
-       "                         [--params FILE] [--fps HZ]\n"
+       "                         [--params FILE] [--fps HZ] [--yaw-reset-at T]...\n"
        "\n"
        "Tracks the recording as `armtracker track` does, in the T-pose frame G (--init accmag is\n"
        "refused: the exports need G), and prints what the lever-arm alignment did as track does\n"

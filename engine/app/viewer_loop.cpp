@@ -110,8 +110,8 @@ class FrameRate {
 
 // The viewer's status over the view (view_status.hpp): the banner when the figure is not
 // live, and the status bar. Between beginFrame and endFrame.
-void drawViewStatus(ui::ViewerSession& session, const pipeline::ArmState& latest, float view_width, int height,
-                    const FrameRate& frame_rate) {
+void drawViewStatus(ui::ViewerSession& session, const pipeline::ArmState& latest, const ui::HeadingView& heading,
+                    float view_width, int height, const FrameRate& frame_rate) {
   std::optional<ui::LinkBanner> banner;
   pipeline::PipelineStats st;
   if (!session.connected()) {
@@ -125,7 +125,12 @@ void drawViewStatus(ui::ViewerSession& session, const pipeline::ArmState& latest
   }
   if (banner) ui::drawLinkBanner(*banner, view_width, static_cast<float>(height));
   const std::string line = ui::statusLine(st, frame_rate.perSecond(), sampleAgeMs(latest));
-  ui::drawStatusBar(line, view_width, static_cast<float>(height));
+  const float status_bar_top = ui::drawStatusBar(line, view_width, static_cast<float>(height));
+  // The heading badge while the figure is live: a frozen or waiting figure has the banner.
+  const std::optional<ui::HeadingBadge> badge =
+      session.connected() && st.status == pipeline::TrackingStatus::kTracking ? ui::headingBadge(heading.mag) : std::nullopt;
+  if (badge) ui::drawHeadingBadge(*badge, view_width, status_bar_top, static_cast<float>(height));
+  ui::probe::text("heading.badge", badge ? badge->title + (badge->detail.empty() ? "" : ": " + badge->detail) : "");
   ui::probe::text("banner", banner ? banner->text : "");
   ui::probe::text("status", line);
   ui::probe::number("view.width", view_width);
@@ -235,7 +240,7 @@ FrameStats runViewerHeadless(ui::ViewerSession& session, const ArmTrackingParams
       ui::probe::beginFrame();
       if (show_panels) ui::drawPanels(views, edits, states, options.width, options.height);
       frame_rate.frame(frame_start);
-      drawViewStatus(session, s.state, docked.view_width, options.height, frame_rate);
+      drawViewStatus(session, s.state, views.device.heading, docked.view_width, options.height, frame_rate);
       ui::drawPatientView(views.exercise, docked.view_width, static_cast<float>(options.height));
       placeView(*view_target, *frame);
       layer->endFrame();
@@ -288,7 +293,7 @@ FrameStats runViewerWindow(ui::ViewerSession& session, const ArmTrackingParams& 
   auto previous_frame = start;
   std::fprintf(stderr,
                "viewer: drag to orbit (left), pan (right); wheel zooms; 1 front, 2 side, 3 top, 4 three-quarter; T trails, G "
-               "gizmo; P panels; Ctrl+plus / Ctrl+minus text size; shaders reload when saved; Esc quits\n");
+               "gizmo; Y yaw reset (arm in T-pose); P panels; Ctrl+plus / Ctrl+minus text size; shaders reload when saved; Esc quits\n");
   while (!window.shouldClose()) {
     const auto frame_start = Clock::now();
     if (run.seconds > 0.0 && std::chrono::duration<double>(frame_start - start).count() >= run.seconds) break;
@@ -302,6 +307,7 @@ FrameStats runViewerWindow(ui::ViewerSession& session, const ArmTrackingParams& 
       camera.pan(static_cast<float>(-input.cursor_dx) * k, static_cast<float>(input.cursor_dy) * k);
     }
     if (input.scroll_y != 0.0) camera.zoom(static_cast<float>(std::pow(0.9, input.scroll_y)));
+    bool yaw_reset_key = false;
     for (const gfx::KeyPress& key : input.keys) {
       applyTextSizeKey(key, states.layout);
       switch (key.ctrl ? 0 : key.key) {
@@ -313,6 +319,7 @@ FrameStats runViewerWindow(ui::ViewerSession& session, const ArmTrackingParams& 
         case GLFW_KEY_T: scene_options.trails = !scene_options.trails; break;
         case GLFW_KEY_G: scene_options.sensor_gizmo = !scene_options.sensor_gizmo; break;
         case GLFW_KEY_P: show_panels = !show_panels; break;
+        case GLFW_KEY_Y: yaw_reset_key = true; break;
         default: break;
       }
     }
@@ -361,7 +368,8 @@ FrameStats runViewerWindow(ui::ViewerSession& session, const ArmTrackingParams& 
     ui::probe::beginFrame();
     if (show_panels) ui::drawPanels(views, edits, states, window_width, window_height);
     frame_rate.frame(frame_start);
-    drawViewStatus(session, s.state, docked.view_width, window_height, frame_rate);
+    drawViewStatus(session, s.state, views.device.heading, docked.view_width, window_height, frame_rate);
+    if (yaw_reset_key) edits.device.yaw_reset = true;  // as the Device tab's button
     ui::drawPatientView(views.exercise, docked.view_width, static_cast<float>(window_height));
     // A target reached since the last frame chimes once, with its "Well done!".
     if (const auto touch = views.exercise.progress.last_touch_t_s; touch && touch != last_touch_t_s) sound.play();

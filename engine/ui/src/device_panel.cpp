@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iterator>
 #include <cstring>
@@ -43,7 +44,68 @@ void drawUm7Status(const device::Um7Status& u) {
   }
 }
 
+const ImVec4 kAmberColour(1.0f, 0.72f, 0.2f, 1.0f);
+
+// The heading: the upper arm's heading in G, the yaw reset, and why the magnetometer is or is
+// not trusted (docs/viewer.md, "The heading").
+void drawHeading(const HeadingView& h, DeviceEdits& edits) {
+  ImGui::Separator();
+  ImGui::TextUnformatted("Heading");
+  if (h.tracking) {
+    ImGui::Text("upper arm heading in G: %+.1f deg", h.heading_deg);
+    probe::number("heading.deg", h.heading_deg);
+  } else {
+    ImGui::TextDisabled("upper arm heading: not tracking yet");
+    probe::number("heading.deg", std::nan(""));
+  }
+  ImGui::BeginDisabled(!h.tracking);
+  if (probedButton("Yaw reset (arm in T-pose)")) edits.yaw_reset = true;
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+    ImGui::SetTooltip("With the arm in the T-pose: turns G about the vertical so the heading is the T-pose's again "
+                      "(key Y); tilt and calibration are kept, a recording records it");
+  }
+  const std::string reset = yawResetStatus(h);
+  ImGui::TextUnformatted(reset.c_str());
+  probe::text("heading.reset", reset);
+  const std::string line = magnetometerLine(h.mag);
+  ImGui::TextColored(headingFromGyroOnly(h.mag.shown) ? kAmberColour : ImGui::GetStyleColorVec4(ImGuiCol_Text), "%s",
+                     line.c_str());
+  probe::text("mag.line", line);
+  probe::text("mag.trust", std::string(magTrustText(h.mag.shown)));
+  if (h.mag.samples > 0) {
+    ImGui::Text("disturbed samples: %llu of %llu (%.1f %%)", static_cast<unsigned long long>(h.mag.distrusted_samples),
+                static_cast<unsigned long long>(h.mag.samples),
+                100.0 * static_cast<double>(h.mag.distrusted_samples) / static_cast<double>(h.mag.samples));
+  }
+  probe::number("mag.distrusted_samples", static_cast<double>(h.mag.distrusted_samples));
+}
+
 }  // namespace
+
+std::string magnetometerLine(const MagTrustReadout& mag) {
+  char text[160];
+  if (mag.samples == 0) return "magnetometer: no sample yet";
+  if (mag.shown == MagTrust::kUsed || mag.shown == MagTrust::kNotReported) {
+    std::snprintf(text, sizeof text, "magnetometer: %s", std::string(magTrustText(mag.shown)).c_str());
+  } else if (mag.since_used_s) {
+    std::snprintf(text, sizeof text, "magnetometer: %s for %.1f s (last used %.1f s ago)",
+                  std::string(magTrustText(mag.shown)).c_str(), mag.shown_for_s, *mag.since_used_s);
+  } else {
+    std::snprintf(text, sizeof text, "magnetometer: %s for %.1f s (not used in this run)",
+                  std::string(magTrustText(mag.shown)).c_str(), mag.shown_for_s);
+  }
+  return text;
+}
+
+std::string yawResetStatus(const HeadingView& heading) {
+  if (heading.yaw_resets == 0) return "no yaw reset in this run";
+  char text[128];
+  std::snprintf(text, sizeof text, "heading reset %llu time%s, last at t = %.2f s",
+                static_cast<unsigned long long>(heading.yaw_resets), heading.yaw_resets == 1 ? "" : "s",
+                heading.last_yaw_reset_t_s);
+  return text;
+}
 
 void syncDevicePanel(const DeviceView& view, DevicePanelState& state) {
   if (state.shown_connect == view.connects) return;
@@ -133,6 +195,7 @@ void drawDevicePanel(const DeviceView& view, DeviceEdits& edits, DevicePanelStat
   probe::text("device.error", view.error);
   probe::text("device.source", view.stats.source);
   probe::text("device.status", pipeline::trackingStatusName(view.stats.status));
+  drawHeading(view.heading, edits);
   ImGui::Separator();
   const pipeline::PipelineStats& s = view.stats;
   ImGui::Text("source: %s", s.source.empty() ? "(none)" : s.source.c_str());

@@ -74,7 +74,7 @@ std::string statusLine(const pipeline::PipelineStats& stats, double frames_per_s
   return line;
 }
 
-void drawStatusBar(const std::string& line, float view_width, float display_height) {
+float drawStatusBar(const std::string& line, float view_width, float display_height) {
   // Anchored at the bottom left, the view's width, as tall as its text: on a narrow view the
   // line wraps instead of running under the panels.
   ImGui::SetNextWindowPos(ImVec2(0.0f, display_height), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
@@ -86,8 +86,62 @@ void drawStatusBar(const std::string& line, float view_width, float display_heig
     ImGui::TextUnformatted(line.c_str());
     ImGui::PopTextWrapPos();
   }
+  const float top = ImGui::GetWindowPos().y;
   ImGui::End();
   ImGui::PopStyleColor();
+  return top;
+}
+
+std::optional<HeadingBadge> headingBadge(const MagTrustReadout& mag) {
+  if (mag.samples == 0 || mag.shown == MagTrust::kNotReported) return std::nullopt;
+  if (!headingFromGyroOnly(mag.shown)) return HeadingBadge{"heading: magnetometer", "", false};
+  char text[160];
+  if (mag.since_used_s) {
+    std::snprintf(text, sizeof text, "%s, field last used %.1f s ago", std::string(magTrustText(mag.shown)).c_str(),
+                  *mag.since_used_s);
+  } else {
+    std::snprintf(text, sizeof text, "%s, field not used yet", std::string(magTrustText(mag.shown)).c_str());
+  }
+  return HeadingBadge{"heading: gyro only", text, true};
+}
+
+void drawHeadingBadge(const HeadingBadge& badge, float view_width, float status_bar_top, float display_height) {
+  // Legible from a distance, as the banner (same scale): the title larger than the reason.
+  const float scale = std::clamp(display_height / 600.0f, 1.2f, 2.5f);
+  const float margin = 0.015f * display_height;
+  const ImVec4 background = badge.gyro_only ? ImVec4(0.78f, 0.52f, 0.05f, 0.92f) : ImVec4(0.08f, 0.08f, 0.09f, 0.72f);
+  const ImVec4 text = badge.gyro_only ? ImVec4(1.0f, 1.0f, 1.0f, 1.0f) : ImVec4(0.75f, 0.8f, 0.85f, 1.0f);
+  ImGui::SetNextWindowPos(ImVec2(view_width - margin, status_bar_top - margin), ImGuiCond_Always, ImVec2(1.0f, 1.0f));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(0.0f, 0.0f), ImVec2(std::max(120.0f, view_width * 0.6f), display_height));
+  ImGui::PushStyleColor(ImGuiCol_WindowBg, background);
+  ImGui::PushStyleColor(ImGuiCol_Text, text);
+  if (ImGui::Begin("##heading_badge", nullptr, kOverlayWindowFlags)) {
+    // A compass: a ring with its needle, struck through while the field is not used.
+    ImGui::SetWindowFontScale(scale);
+    const float size = ImGui::GetTextLineHeight();
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    const ImVec2 centre(at.x + 0.5f * size, at.y + 0.5f * size);
+    const ImU32 ink = ImGui::GetColorU32(text);
+    draw->AddCircle(centre, 0.42f * size, ink, 24, 0.08f * size);
+    draw->AddTriangleFilled(ImVec2(centre.x, centre.y - 0.36f * size), ImVec2(centre.x - 0.12f * size, centre.y),
+                            ImVec2(centre.x + 0.12f * size, centre.y), ink);
+    if (badge.gyro_only) {
+      draw->AddLine(ImVec2(centre.x - 0.4f * size, centre.y + 0.4f * size), ImVec2(centre.x + 0.4f * size, centre.y - 0.4f * size),
+                    ink, 0.1f * size);
+    }
+    ImGui::Dummy(ImVec2(size, size));
+    ImGui::SameLine();
+    ImGui::TextUnformatted(badge.title.c_str());
+    if (!badge.detail.empty()) {
+      ImGui::SetWindowFontScale(0.75f * scale);
+      ImGui::TextUnformatted(badge.detail.c_str());
+    }
+    const ImVec2 pos = ImGui::GetWindowPos(), extent = ImGui::GetWindowSize();
+    probe::rect("heading badge", pos.x, pos.y, pos.x + extent.x, pos.y + extent.y);
+  }
+  ImGui::End();
+  ImGui::PopStyleColor(2);
 }
 
 }  // namespace armtracker::ui

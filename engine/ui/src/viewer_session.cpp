@@ -132,6 +132,7 @@ void ViewerSession::startPipeline() {
   if (config_version_submitted_) config_version_submitted_ = pipeline_->submitFilterConfig(config_);
   pipeline_->start();
   wizard_seen_counter_ = 0;
+  mag_trust_.reset();
 }
 
 void ViewerSession::connect(const SourceRequest& request, bool throw_errors) {
@@ -267,6 +268,17 @@ const PanelViews& ViewerSession::views() {
   d.connects = connects_;
   d.stats = pipeline_ ? pipeline_->stats() : pipeline::PipelineStats{};
   d.error = device_error_;
+  mag_trust_.feed(diagnostics_);
+  HeadingView& heading = d.heading;
+  heading = {};
+  heading.mag = mag_trust_.readout();
+  if (pipeline_) {
+    const pipeline::ArmState latest = pipeline_->latest();
+    heading.tracking = latest.status == pipeline::TrackingStatus::kTracking;
+    heading.heading_deg = headingAboutVertical_rad(latest.q_G_from_upperarm) * kDegPerRad;
+    heading.yaw_resets = latest.yaw_resets;
+    heading.last_yaw_reset_t_s = latest.last_yaw_reset_t_s;
+  }
 
   RecordingView& r = views_.recording;
   r.recorder_available = recorder_.available();
@@ -573,6 +585,7 @@ void ViewerSession::apply(const PanelEdits& edits) {
   applyFilterEdits(edits.filter);
   applyCalibrationEdits(edits.calibration);
   applyRecordingEdits(edits.recording);
+  if (edits.device.yaw_reset && pipeline_) pipeline_->requestYawReset();
   if (edits.device.rescan_ports) ports_ = portNames();
   if (edits.device.disconnect) disconnect();
   if (edits.device.connect) connect(*edits.device.connect);

@@ -8,6 +8,7 @@
 // All five share one window docked at the right edge (panelRect()), one tab each; the 3-D
 // view is drawn beside it, never under it.
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@
 #include "armtracker/pipeline/pipeline.hpp"
 #include "armtracker/pipeline/tuning.hpp"
 #include "armtracker/tuning/nis.hpp"
+#include "armtracker/ui/mag_trust_monitor.hpp"
 
 namespace armtracker::ui {
 
@@ -89,6 +91,20 @@ struct SourceRequest {
   // directly, with the setup DeviceSource sends it); path, protocol and um7_setup are used.
   pipeline::DeviceSourceParams device{};
 };
+// The heading (docs/viewer.md, "The heading"): the upper arm's heading in G, the yaw resets and
+// what the filter makes of the magnetometer; the Device tab shows it, the badge over the view
+// (view_status.hpp) too.
+struct HeadingView {
+  bool tracking = false;     // the newest state is kTracking: a yaw reset applies at the next sample
+  double heading_deg = 0.0;  // of the upper arm in G (headingAboutVertical_rad), deg; with tracking
+  std::uint64_t yaw_resets = 0;  // in this run (ArmState::yaw_resets)
+  double last_yaw_reset_t_s = std::numeric_limits<double>::quiet_NaN();  // sample time; NaN = none
+  MagTrustReadout mag{};
+};
+// "magnetometer: field strength off for 2.3 s", the Device tab's line (and the badge's reason).
+std::string magnetometerLine(const MagTrustReadout& mag);
+// "heading reset 2 times, last at t = 12.34 s" or "no yaw reset in this run".
+std::string yawResetStatus(const HeadingView& heading);
 struct DeviceView {
   std::vector<std::string> ports;   // device::listCandidatePorts()
   bool running = false;
@@ -96,11 +112,13 @@ struct DeviceView {
   std::uint64_t connects = 0;
   pipeline::PipelineStats stats{};
   std::string error;                // the last connect failure
+  HeadingView heading{};
 };
 struct DeviceEdits {
   std::optional<SourceRequest> connect;
   bool disconnect = false;
   bool rescan_ports = false;
+  bool yaw_reset = false;  // "Yaw reset (arm in T-pose)", or the Y key (Pipeline::requestYawReset)
 };
 struct DevicePanelState {
   int kind = 0;

@@ -6,11 +6,12 @@
 // last sample), after the tracking failed (with the reason), while waiting for the first
 // sample, and while the tracker waits for a still T-pose, saying what the last window lacked
 // ("Hold the arm still ...", "Raise the arm to the side, horizontal (now 40° below)."). Nothing
-// is shown while it tracks.
+// is shown while it tracks. The heading badge says whether the magnetometer corrects the heading.
 #include <optional>
 #include <string>
 
 #include "armtracker/pipeline/pipeline.hpp"
+#include "armtracker/ui/mag_trust_monitor.hpp"
 
 namespace armtracker::ui {
 
@@ -38,6 +39,20 @@ void drawLinkBanner(const LinkBanner& banner, float view_width, float display_he
 // drawn. One line, e.g. "device /dev/ttyACM0 | tracking | 100.0 Hz | link: 0 lost, 0 CRC
 // failures | 59 fps | sample age 12 ms".
 std::string statusLine(const pipeline::PipelineStats& stats, double frames_per_s, std::optional<double> sample_age_ms);
-void drawStatusBar(const std::string& line, float view_width, float display_height);
+// Returns the bar's top edge (window coordinates), which the heading badge sits above.
+float drawStatusBar(const std::string& line, float view_width, float display_height);
+
+// The heading badge at the lower right of the view, above the status bar: calm while the
+// magnetometer corrects the heading ("heading: magnetometer"), amber while the heading is the
+// gyro's alone ("heading: gyro only", the reason and the time since the field was last used;
+// MagTrustMonitor holds each verdict, so it does not flicker). None before the first sample or
+// for a filter that does not report it (MagTrust::kNotReported).
+struct HeadingBadge {
+  std::string title;   // "heading: magnetometer" or "heading: gyro only"
+  std::string detail;  // the reason and how long; "" while in use
+  bool gyro_only = false;
+};
+std::optional<HeadingBadge> headingBadge(const MagTrustReadout& mag);
+void drawHeadingBadge(const HeadingBadge& badge, float view_width, float status_bar_top, float display_height);
 
 }  // namespace armtracker::ui

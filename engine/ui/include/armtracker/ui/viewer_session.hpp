@@ -22,6 +22,7 @@
 #include "armtracker/pipeline/pipeline.hpp"
 #include "armtracker/pipeline/sample_source.hpp"
 #include "armtracker/tuning/autotune.hpp"
+#include "armtracker/ui/mag_trust_monitor.hpp"
 #include "armtracker/ui/panels.hpp"
 
 namespace armtracker::ui {
@@ -147,6 +148,7 @@ class ViewerSession {
 
   std::vector<std::string> ports_;
   std::vector<pipeline::FilterDiagnosticsSample> diagnostics_;
+  MagTrustMonitor mag_trust_;  // the heading badge's and the Device tab's magnetometer readout
   PanelViews views_;
   PanelStates panel_states_;
   std::string device_error_, filter_status_, calibration_status_, recording_status_;
