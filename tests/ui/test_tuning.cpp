@@ -89,11 +89,9 @@ TEST_CASE("auto-tune moves the heading noise toward the recording's magnetometer
               *fit_noisy.orientation_rmse_before_deg, *fit_noisy.orientation_rmse_after_deg);
   CHECK(fit_quiet.after.cost < fit_quiet.before.cost);
   CHECK(fit_noisy.after.cost < fit_noisy.before.cost);
-  // The heading noise a 1.5 µT field noise implies (1.5 / 24 µT horizontal ≈ 0.06 rad) is far
-  // above a 0.2 µT one's (0.008 rad): the fits must order the same way, by a wide margin.
-  // (At 4 µT, 8 % of the field, the norm test rejects every reading as a disturbance.)
-  CHECK(fit_noisy.params.mag_heading_noise_rad > 2.0 * fit_quiet.params.mag_heading_noise_rad);
-  // Consistency after the fit: mean mag NIS near its 1 dof.
+  // The field's own noise is no longer the tuned floor's to carry: the filter learns it
+  // (RobustUkf learnTurnNoise; test_mag_model.cpp checks it follows the sensor) and adds it to
+  // the heading noise. What the fit must give is consistency: mean mag NIS near its 1 dof.
   CHECK(fit_noisy.after.mag_mean == doctest::Approx(1.0).epsilon(0.3));
   CHECK(tuning::tunedNoiseValue(fit_noisy.params, tuning::TunedNoise::kMagHeadingNoise) == fit_noisy.params.mag_heading_noise_rad);
   CHECK(std::string(tuning::tunedNoiseName(tuning::TunedNoise::kMagHeadingNoise)) == "mag_heading_noise_rad");

@@ -37,6 +37,14 @@ FieldMap fieldsOf(FilterConfig& c) {
   f["robust.accel_lowpass_s"] = &r.accel_lowpass_s;
   f["robust.accel_direction_noise"] = &r.accel_direction_noise;
   f["robust.accel_norm_noise_gain"] = &r.accel_norm_noise_gain;
+  f["robust.mag_noise_ut"] = &r.mag_noise_ut;
+  f["robust.mag_model_error_ut"] = &r.mag_model_error_ut;
+  f["robust.mag_hard_iron_memory_s"] = &r.mag_hard_iron_memory_s;
+  f["robust.mag_initial_hard_iron_std_ut"] = &r.mag_initial_hard_iron_std_ut;
+  f["robust.mag_fit_max_residual"] = &r.mag_fit_max_residual;
+  f["robust.mag_candidate_std_ut"] = &r.mag_candidate_std_ut;
+  f["robust.mag_turn_window_s"] = &r.mag_turn_window_s;
+  f["robust.mag_turn_nis_threshold"] = &r.mag_turn_nis_threshold;
   f["robust.mag_heading_noise_rad"] = &r.mag_heading_noise_rad;
   f["robust.mag_norm_threshold"] = &r.mag_norm_threshold;
   f["robust.mag_dip_threshold_rad"] = &r.mag_dip_threshold_rad;

@@ -5,6 +5,7 @@
 #include "armtracker/conventions.hpp"
 #include "armtracker/filter/initialization.hpp"
 #include "armtracker/filter/param_checks.hpp"
+#include "robust_ukf_linear_correction.hpp"
 #include "armtracker/math/so3.hpp"
 
 namespace armtracker {
@@ -24,6 +25,14 @@ void RobustUkfParams::validate() const {
   requireInRange("accel_lowpass_s", accel_lowpass_s, 0.0, 60.0);
   requirePositive("accel_direction_noise", accel_direction_noise);
   requireInRange("accel_norm_noise_gain", accel_norm_noise_gain, 0.0, 1e3);
+  requirePositive("mag_noise_ut", mag_noise_ut);
+  requireInRange("mag_model_error_ut", mag_model_error_ut, 0.0, 100.0);
+  requireInRange("mag_hard_iron_memory_s", mag_hard_iron_memory_s, 0.0, 1e6, true);
+  requirePositive("mag_initial_hard_iron_std_ut", mag_initial_hard_iron_std_ut);
+  requirePositive("mag_fit_max_residual", mag_fit_max_residual);
+  requirePositive("mag_candidate_std_ut", mag_candidate_std_ut);
+  requireInRange("mag_turn_window_s", mag_turn_window_s, 0.0, 10.0, true);
+  requireInRange("mag_turn_nis_threshold", mag_turn_nis_threshold, 1.0, 1e6, true);
   requirePositive("mag_heading_noise_rad", mag_heading_noise_rad);
   requireInRange("mag_norm_threshold", mag_norm_threshold, 0.0, 1.0, true);
   requireInRange("mag_dip_threshold_rad", mag_dip_threshold_rad, 0.0, kPi / 2, true);
@@ -52,43 +61,6 @@ Vec<6> RobustUkfModel::localCoordinates(const State& x, const State& y) {
       y.gyro_bias_sensor_rad_s - x.gyro_bias_sensor_rad_s;
   return d;
 }
-
-namespace {
-
-// First-order low-pass step for a sample period dt and time constant tau (exact for any dt).
-double lowpassGain(double dt_s, double tau_s) { return dt_s / (tau_s + dt_s); }
-
-// Field dip below the horizontal, rad, of a world-frame field.
-double dipOf(const Eigen::Vector3d& field_world) {
-  return std::atan2(-field_world.z(), field_world.head<2>().norm());
-}
-
-// A linear correction with measurement matrix H, residual ν and noise R, whose optimal gain
-// is projected by G: K = G K_opt (a Schmidt "consider" update when G removes directions of
-// the state this measurement must not move). The covariance uses
-// P' = P − K H P − P Hᵀ Kᵀ + K S Kᵀ, which equals the Joseph form for any gain, so it stays
-// right for the suboptimal one. Returns the NIS; applies nothing if NIS > nis_gate.
-template <int M>
-double linearCorrection(RobustUkfModel::State& x, Mat<6, 6>& P, const Mat<M, 6>& H, const Vec<M>& residual,
-                        const Mat<M, M>& R, const Mat<6, 6>& G, double nis_gate, bool* accepted) {
-  *accepted = false;
-  const Mat<6, M> PHt = P * H.transpose();
-  const Mat<M, M> S = H * PHt + R;
-  if (!ukf::isPositiveDefinite<M>(S)) return 0.0;
-  const Mat<M, M> S_inverse = S.inverse();
-  const double nis = residual.dot(S_inverse * residual);
-  if (nis > nis_gate) return nis;
-  const Mat<6, M> K = G * (PHt * S_inverse);
-  x = RobustUkfModel::normalize(RobustUkfModel::retract(x, K * residual));
-  const Mat<6, M> KS = K * S;
-  P.noalias() -= K * PHt.transpose();
-  P.noalias() -= PHt * K.transpose();
-  P.noalias() += KS * K.transpose();  // symmetric up to rounding; predict re-symmetrizes
-  *accepted = true;
-  return nis;
-}
-
-}  // namespace
 
 RobustUkf::RobustUkf(const RobustUkfParams& params) : params_(params) {
   params_.validate();
@@ -124,12 +96,7 @@ void RobustUkf::initialize(const ImuSample& sample) {
       params_.init_mode == InitMode::kTPose ? q0->conjugate() : Eigen::Quaterniond::Identity();
   state_.q_inertial_from_sensor = *q0;
   state_.gravity_norm_mps2 = sample.accel_sensor_mps2.norm();
-  const Eigen::Vector3d field_world = *q0 * sample.mag_sensor_ut;
-  state_.mag_consistent_s = params_.mag_settle_s;
-  state_.mag_norm_ref = field_world.norm();
-  state_.mag_dip_ref_rad = dipOf(field_world);
-  state_.mag_norm_lp = state_.mag_norm_ref;
-  state_.mag_dip_lp_rad = state_.mag_dip_ref_rad;
+  initializeMagModel(sample.mag_sensor_ut);
   state_.rest_gyro_lp_rad_s = sample.gyro_sensor_rad_s;
   state_.rest_accel_lp_mps2 = sample.accel_sensor_mps2;
   state_.initialized = true;
@@ -228,86 +195,9 @@ void RobustUkf::correctAccel(const Eigen::Vector3d& accel_sensor_mps2, double dt
   diagnostics_.accel_used = true;
 }
 
-void RobustUkf::correctMag(const Eigen::Vector3d& mag_sensor, const Eigen::Vector3d& gyro_sensor_rad_s, double dt_s) {
-  const Eigen::Vector3d field_world = state_.x.q_world_from_sensor * mag_sensor;
-  const double k_test = lowpassGain(dt_s, params_.mag_test_lowpass_s);
-  state_.mag_norm_lp += k_test * (field_world.norm() - state_.mag_norm_lp);
-  state_.mag_dip_lp_rad += k_test * (dipOf(field_world) - state_.mag_dip_lp_rad);
-  const double norm = state_.mag_norm_lp;
-  const double dip_rad = state_.mag_dip_lp_rad;
-  const auto consistent = [this](double n, double d, double ref_n, double ref_d) {
-    return std::abs(n - ref_n) <= params_.mag_norm_threshold * ref_n && std::abs(d - ref_d) <= params_.mag_dip_threshold_rad;
-  };
-  if (!consistent(norm, dip_rad, state_.mag_norm_ref, state_.mag_dip_ref_rad)) {
-    // Disturbed, or a new environment: follow a candidate field and adopt it once it has
-    // stayed self-consistent through enough motion to show it is homogeneous.
-    if (state_.mag_candidate_s > 0.0 &&
-        consistent(norm, dip_rad, state_.mag_candidate_norm, state_.mag_candidate_dip_rad)) {
-      if ((gyro_sensor_rad_s - state_.x.gyro_bias_sensor_rad_s).norm() >= params_.mag_new_field_min_rate_rad_s) {
-        state_.mag_candidate_s += dt_s;
-      }
-      const double k = lowpassGain(dt_s, 1.0);
-      state_.mag_candidate_norm += k * (norm - state_.mag_candidate_norm);
-      state_.mag_candidate_dip_rad += k * (dip_rad - state_.mag_candidate_dip_rad);
-    } else {
-      state_.mag_candidate_norm = norm;
-      state_.mag_candidate_dip_rad = dip_rad;
-      state_.mag_candidate_s = 1e-9;
-    }
-    if (state_.mag_candidate_s < params_.mag_new_field_s) {
-      state_.mag_consistent_s = 0.0;
-      ++state_.mag_disturbed;
-      diagnostics_.mag_trust = std::abs(norm - state_.mag_norm_ref) > params_.mag_norm_threshold * state_.mag_norm_ref
-                                   ? MagTrust::kNormOff
-                                   : MagTrust::kDipOff;
-      return;
-    }
-    state_.mag_norm_ref = state_.mag_candidate_norm;
-    state_.mag_dip_ref_rad = state_.mag_candidate_dip_rad;
-    state_.mag_consistent_s = params_.mag_settle_s;
-  }
-  state_.mag_candidate_s = 0.0;
-  state_.mag_consistent_s += dt_s;
-  if (state_.mag_consistent_s < params_.mag_settle_s) {
-    ++state_.mag_disturbed;
-    diagnostics_.mag_trust = MagTrust::kSettling;
-    return;
-  }
-
-  const double e = field_world.x();
-  const double n = field_world.y();
-  const double u = field_world.z();
-  const double horizontal_sq = e * e + n * n;
-  if (horizontal_sq < 1e-6 * field_world.squaredNorm()) return;
-  // ψ = atan2(−e, n) is the heading of the field; north defines ψ_ref = 0. Under a world-frame
-  // rotation δ: dψ = δz − (u/h²)(e δx + n δy). The tilt terms enter S only ("consider").
-  Mat<1, 6> H = Mat<1, 6>::Zero();
-  H(0, 0) = -u * e / horizontal_sq;
-  H(0, 1) = -u * n / horizontal_sq;
-  H(0, 2) = 1.0;
-  Vec<1> residual;
-  residual(0) = so3::wrapAngle(0.0 - so3::headingAboutUp(field_world));
-  Mat<1, 1> R;
-  R(0, 0) = params_.mag_heading_noise_rad * params_.mag_heading_noise_rad;
-  // The field may turn the estimate about the vertical and correct the gyro bias along the
-  // vertical (the component that heading drift reveals), nothing else: a disturbance that
-  // slips through can then never tilt the inclination, not even later through the bias.
-  const Eigen::Vector3d up_sensor = state_.x.q_world_from_sensor.conjugate() * Eigen::Vector3d::UnitZ();
-  Mat<6, 6> G = Mat<6, 6>::Zero();
-  G(2, 2) = 1.0;
-  G.bottomRightCorner<3, 3>() = up_sensor * up_sensor.transpose();
-  bool accepted = false;
-  diagnostics_.mag_nis =
-      linearCorrection<1>(state_.x, state_.covariance, H, residual, R, G, params_.mag_nis_gate, &accepted);
-  diagnostics_.heading_innovation_rad = residual(0);
-  diagnostics_.mag_used = accepted;
-  diagnostics_.mag_trust = accepted ? MagTrust::kUsed : MagTrust::kGated;
-  if (!accepted) ++state_.mag_disturbed;
-}
-
 void RobustUkf::correctRest(const Eigen::Vector3d& gyro_sensor_rad_s, const Eigen::Vector3d& accel_sensor_mps2,
                             double dt_s) {
-  const double k = lowpassGain(dt_s, params_.rest_lowpass_s);
+  const double k = firstOrderLowpassGain(dt_s, params_.rest_lowpass_s);
   state_.rest_gyro_lp_rad_s += k * (gyro_sensor_rad_s - state_.rest_gyro_lp_rad_s);
   state_.rest_accel_lp_mps2 += k * (accel_sensor_mps2 - state_.rest_accel_lp_mps2);
   const double th_gyro = params_.rest_gyro_threshold_rad_s;
@@ -324,7 +214,7 @@ void RobustUkf::correctRest(const Eigen::Vector3d& gyro_sensor_rad_s, const Eige
   const Vec<3> residual = state_.rest_gyro_lp_rad_s - state_.x.gyro_bias_sensor_rad_s;
   const Mat<3, 3> R = Mat<3, 3>::Identity() * (params_.rest_bias_noise_rad_s * params_.rest_bias_noise_rad_s);
   bool accepted = false;
-  linearCorrection<3>(state_.x, state_.covariance, H, residual, R, Mat<6, 6>::Identity(), 1e300, &accepted);
+  robust_ukf_detail::linearCorrection<3>(state_.x, state_.covariance, H, residual, R, Mat<6, 6>::Identity(), 1e300, &accepted);
 }
 
 void RobustUkf::update(const ImuSample& sample) {

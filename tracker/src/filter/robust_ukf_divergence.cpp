@@ -16,7 +16,7 @@
 namespace armtracker {
 
 void RobustUkf::monitorDivergence(double dt_s) {
-  const double k = dt_s / (params_.divergence_window_s + dt_s);
+  const double k = firstOrderLowpassGain(dt_s, params_.divergence_window_s);
   if (diagnostics_.accel_used) state_.accel_nis_ratio_lp += k * (diagnostics_.accel_nis / 3.0 - state_.accel_nis_ratio_lp);
   // A heading NIS is computed whether the gate then accepts it or not (0 when it was not).
   if (diagnostics_.mag_nis > 0.0) state_.mag_nis_ratio_lp += k * (diagnostics_.mag_nis - state_.mag_nis_ratio_lp);

@@ -11,7 +11,7 @@ namespace {
 std::unique_ptr<OrientationFilter> makeTrackingFilter(const ArmTrackingParams& params) {
   // As trackRecording: the filter always works in ENU; G is defined by the T-pose reference.
   FilterConfig config = params.filters;
-  config.setInitMode(InitMode::kAccMag);
+  config.setForTracking();
   return makeFilter(params.filter_name, config);
 }
 

@@ -45,7 +45,7 @@ std::unique_ptr<OrientationFilter> rebuildKeepingState(const OrientationFilter& 
 
 void LiveArmTracker::setFilterConfig(const FilterConfig& config) {
   FilterConfig tracking_config = config;
-  tracking_config.setInitMode(InitMode::kAccMag);  // as makeTrackingFilter: G comes from the T-pose
+  tracking_config.setForTracking();  // as makeTrackingFilter: G comes from the T-pose
   tracking_config.robust.validate();
   tracking_config.paper.validate();
   tracking_config.madgwick.validate();

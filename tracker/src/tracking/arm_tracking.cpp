@@ -184,7 +184,7 @@ ArmTrack trackRecording(const io::ArmRecording& recording, const ArmTrackingPara
   // one raw sample) and M = q_arm_from_imu the tilt alignment. Samples of the window are
   // output once the window is over: it is the calibration phase.
   FilterConfig config = params.filters;
-  config.setInitMode(InitMode::kAccMag);
+  config.setForTracking();
   auto filter = makeFilter(params.filter_name, config);
   const bool tpose = params.init == InitMode::kTPose;
   // With a window, G waits for the first one that is a still T-pose (TPoseWindowSearch); the

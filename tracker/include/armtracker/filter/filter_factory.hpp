@@ -23,6 +23,12 @@ struct FilterConfig {
     paper.init_mode = mode;
     robust.init_mode = mode;
   }
+  // As the arm tracker runs its filter: in ENU (kAccMag), with G fixed from the output at the
+  // T-pose, so the world must keep the heading it had then (HeadingReference::kInitialHeading).
+  void setForTracking() {
+    setInitMode(InitMode::kAccMag);
+    robust.heading_reference = RobustUkfParams::HeadingReference::kInitialHeading;
+  }
 };
 
 inline constexpr std::string_view kDefaultFilterName = "robust";

@@ -7,6 +7,10 @@
 
 namespace armtracker {
 
+// Gain of one step of a first-order low-pass with time constant tau_s after dt_s: y += k (x − y).
+// (Exact for the sample-and-hold input of any dt; tau_s = 0 passes the input through.)
+constexpr double firstOrderLowpassGain(double dt_s, double tau_s) { return dt_s / (tau_s + dt_s); }
+
 // Second-order Butterworth low-pass (bilinear transform, direct form II transposed) on a
 // 3-vector, with the cutoff VQF uses for a time constant τ: f_c = √2 / (2π τ) (Laidig & Seel
 // 2023, §3.2). Its −40 dB/decade roll-off removes the linear acceleration of a motion far

@@ -11,9 +11,11 @@
 //    sensor frame it would not. Its noise grows with |‖a‖ − g| (adaptive R).
 //  - Magnetometer: a heading-only update. Its gain on the inclination is zero by
 //    construction (a Schmidt "consider" update: the tilt uncertainty enters the innovation
-//    covariance but the field never tilts the estimate). A field whose norm or dip departs
-//    from the reference is rejected; a new field that stays consistent while the sensor
-//    moves becomes the reference (a room whose field differs from where the filter started).
+//    covariance but the field never tilts the estimate). A field model learns the residual
+//    hard iron online and tests whether the field turns as the gyro says; a field that turns
+//    against the gyro, or whose norm or dip departs from the reference, is not used, and a
+//    new field that stays consistent while the sensor moves becomes the reference (a magnet
+//    that stays, a room whose field differs from where the filter started).
 //  - Rest detection: when gyro and accelerometer are steady, the low-passed gyro measures the
 //    bias directly.
 //
@@ -24,6 +26,7 @@
 #include "armtracker/filter/lowpass.hpp"
 #include "armtracker/filter/mag_trust.hpp"
 #include "armtracker/filter/orientation_filter.hpp"
+#include "armtracker/filter/sphere_fit.hpp"
 #include "armtracker/filter/unscented.hpp"
 
 namespace armtracker {
@@ -49,7 +52,34 @@ struct RobustUkfParams {
   // Added std per unit of |‖a‖ − g| / g (adaptive R for rapid accelerations); ≥ 0.
   double accel_norm_noise_gain = 1.0;
 
-  // Magnetometer heading update. Std of the heading measurement, rad; > 0.
+  // Magnetometer (robust_ukf_mag.cpp).
+  // White noise per axis of one reading, µT; > 0. The UM7's HMC5883L has ~0.2 plus its
+  // quantisation; BROAD's sensor shows 0.69 at rest, which the default covers.
+  double mag_noise_ut = 0.7;
+  // What the model leaves out and that turns with the sensor — residual soft iron, scale and
+  // axis errors, the gyro's and magnetometer's relative timing — as a further error per axis
+  // once the sensor has turned a radian, µT; ≥ 0. (BROAD: the field in I departs from its
+  // quarter-second mean by 0.8 µT at 1 rad/s, 1.1 at 2, 2.0 beyond 4.)
+  double mag_model_error_ut = 1.8;
+  // Online hard iron: a recursive sphere fit (‖z − h‖ constant, filter/sphere_fit.hpp) over
+  // the trusted readings taken in motion, forgetting with this time constant, s, from a prior
+  // of zero with this std, µT (what the wizard's calibration left). (0, 1e6], > 0.
+  double mag_hard_iron_memory_s = 120.0;
+  double mag_initial_hard_iron_std_ut = 1.5;
+  // The fit is used only while its weighted squared residual per reading stays below this (a
+  // room whose field strength varies from place to place breaks the sphere); > 0.
+  double mag_fit_max_residual = 2.0;
+  // A magnet that stays on the sensor is a new hard iron: while the field is distrusted a
+  // second fit, with this prior std, µT, runs on the readings in motion and replaces the
+  // first once it has mag_new_field_s of motion behind it and fits as well; > 0.
+  double mag_candidate_std_ut = 20.0;
+  // The turning test: the field in the gyro-fixed frame I against its mean over
+  // mag_turn_window_s; the squared difference over its modelled variance, per axis and
+  // low-passed over 50 ms, above mag_turn_nis_threshold means the field turns against the gyro.
+  double mag_turn_window_s = 0.25;      // (0, 10]
+  double mag_turn_nis_threshold = 5.0;  // > 1
+  // Heading update. Std floor of the heading measurement, rad, added to what the field model
+  // says (noise, model error and hard-iron uncertainty over the horizontal field); > 0.
   double mag_heading_noise_rad = 0.6;
   // A field is disturbed when its norm differs from the reference by more than this
   // fraction, or its dip by more than mag_dip_threshold_rad. (0, 1], (0, π/2].
@@ -58,10 +88,12 @@ struct RobustUkfParams {
   // Norm and dip are low-passed with this time constant before the tests, so that sensor
   // noise alone does not trip them, s. [0, 10]
   double mag_test_lowpass_s = 0.05;
-  // After a disturbance, the field must stay consistent this long before it is used again:
-  // a field that passes the norm and dip tests only now and then is still disturbed. [0, 60]
+  // After a disturbance, the field must pass the tests this long before it is used again:
+  // a field that passes only now and then is still disturbed. [0, 60]
   double mag_settle_s = 0.3;
-  // A new, self-consistent field becomes the reference after this much time in motion, s.
+  // A new field (a magnet that stays, a room whose field differs) becomes the reference once
+  // it has stayed consistent with the gyro (the turning test) through mag_new_field_s of
+  // motion faster than the minimum rate.
   double mag_new_field_s = 20.0;
   double mag_new_field_min_rate_rad_s = 20.0 * 3.14159265358979323846 / 180.0;  // "in motion"
   // Innovation gate: reject a heading innovation with NIS above this (χ²₁); > 0.
@@ -86,6 +118,13 @@ struct RobustUkfParams {
   double divergence_hold_s = 3.0;
 
   InitMode init_mode = InitMode::kAccMag;
+  // What "heading 0" means as the online hard iron is refined (robust_ukf_mag.cpp).
+  //  kMagneticNorth: the corrected field's north, so the world becomes true ENU (an absolute
+  //    reference compares with it);
+  //  kInitialHeading: the heading the world had when the reference field was taken, so a
+  //    frame fixed from the output early on (the tracker's T-pose G) stays valid.
+  enum class HeadingReference { kMagneticNorth, kInitialHeading };
+  HeadingReference heading_reference = HeadingReference::kMagneticNorth;
   SensorLimits limits{};
   SampleClockParams clock{};
 
@@ -114,15 +153,33 @@ struct RobustUkfState {
   Eigen::Quaterniond q_inertial_from_sensor = Eigen::Quaterniond::Identity();
   ButterworthLowpass3 accel_inertial_lp{};  // in m/s²
   double gravity_norm_mps2 = 9.80665;
-  // Magnetic reference and the candidate for a new one.
+  // Magnetometer (robust_ukf_mag.cpp): the hard-iron fits and their estimate in use.
+  RecursiveSphereFit mag_fit{};
+  RecursiveSphereFit mag_candidate_fit{};  // a new hard iron under test while distrusted
+  double mag_candidate_fit_s = 0.0;        // motion the candidate fit has seen, s
+  double mag_norm_initial_ut = 0.0;        // the first reading's strength: the fits' radius prior
+  int mag_fit_countdown = 0;               // readings until the next solve
+  Eigen::Vector3d mag_hard_iron_ut = Eigen::Vector3d::Zero();  // sensor frame
+  Eigen::Matrix3d mag_hard_iron_covariance = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d mag_field_inertial_lp_ut = Eigen::Vector3d::Zero();  // the turning test's mean, in I
+  Eigen::Vector3d mag_field_inertial_ref_ut = Eigen::Vector3d::Zero(); // the last trusted field, in I
+  Eigen::Quaterniond mag_ref_q_inertial_from_sensor = Eigen::Quaterniond::Identity();  // the attitude then
+  double mag_turn_stat_lp = 1.0;
+  double mag_noise_var_ut2 = 0.0;  // the turning test's variances, learned (learnTurnNoise)
+  double mag_model_var_ut2 = 0.0;
+  Eigen::Matrix2d mag_noise_information = Eigen::Matrix2d::Zero();  // their fit's data
+  Eigen::Vector2d mag_noise_moment = Eigen::Vector2d::Zero();
+  double mag_distrusted_s = 0.0;    // since the field was last trusted
+  double mag_candidate_s = 0.0;     // time in motion a distrusted field has stayed steady
+  double mag_heading_ref_rad = 0.0;  // heading of the reference field in the world frame
+  // The reading and attitude the reference was taken from (its heading follows the hard iron).
+  Eigen::Quaterniond mag_anchor_q_world_from_sensor = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d mag_anchor_sensor_ut = Eigen::Vector3d::Zero();
   double mag_norm_ref = 0.0;
   double mag_dip_ref_rad = 0.0;
-  double mag_candidate_norm = 0.0;
-  double mag_candidate_dip_rad = 0.0;
-  double mag_candidate_s = 0.0;
   double mag_norm_lp = 0.0;       // low-passed field norm and dip under test
   double mag_dip_lp_rad = 0.0;
-  double mag_consistent_s = 0.0;  // time since the field last failed the norm/dip test
+  double mag_consistent_s = 0.0;  // time since the field last failed a test
   // Rest detection.
   Eigen::Vector3d rest_gyro_lp_rad_s = Eigen::Vector3d::Zero();
   Eigen::Vector3d rest_accel_lp_mps2 = Eigen::Vector3d::Zero();
@@ -130,7 +187,7 @@ struct RobustUkfState {
 
   SampleClock clock{};
   RejectionCounts rejections{};
-  std::uint64_t mag_disturbed = 0;   // samples whose field was rejected (norm/dip/gate)
+  std::uint64_t mag_disturbed = 0;   // samples whose field was rejected (turning/norm/dip/gate)
   std::uint64_t covariance_repairs = 0;
   // Divergence monitor: low-passed NIS / dof, time spent above the bound, a pending re-init.
   double accel_nis_ratio_lp = 1.0;
@@ -175,6 +232,15 @@ class RobustUkf final : public OrientationFilter {
 
  private:
   void initialize(const ImuSample& sample);
+  // robust_ukf_mag.cpp
+  void initializeMagModel(const Eigen::Vector3d& mag_sensor_ut);
+  void learnTurnNoise(double departure_sq_per_axis, double turned_rad, double dt_s);
+  double fitReadingStd() const;
+  void fitHardIron(const Eigen::Vector3d& mag_sensor_ut, double rate_rad_s, double dt_s);
+  void fitCandidateHardIron(const Eigen::Vector3d& mag_sensor_ut, double rate_rad_s, double dt_s);
+  void useHardIron(const RecursiveSphereFit::Estimate& estimate, const Eigen::Vector3d& mag_sensor_ut);
+  void adoptField(const Eigen::Vector3d& mag_sensor_ut);
+  void updateHeading(const Eigen::Vector3d& mag_sensor_ut);
   void repairCovariance();
   void monitorDivergence(double dt_s);
   void reinitialiseAfterDivergence(const ImuSample& sample);
