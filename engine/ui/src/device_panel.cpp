@@ -69,8 +69,11 @@ void drawHeading(const HeadingView& h, DeviceEdits& edits) {
   ImGui::TextUnformatted(reset.c_str());
   probe::text("heading.reset", reset);
   const std::string line = magnetometerLine(h.mag);
-  ImGui::TextColored(headingFromGyroOnly(h.mag.shown) ? kAmberColour : ImGui::GetStyleColorVec4(ImGuiCol_Text), "%s",
-                     line.c_str());
+  // Wrapped: the longest reason with its two durations is wider than a narrow column.
+  ImGui::PushStyleColor(ImGuiCol_Text,
+                        headingFromGyroOnly(h.mag.shown) ? kAmberColour : ImGui::GetStyleColorVec4(ImGuiCol_Text));
+  ImGui::TextWrapped("%s", line.c_str());
+  ImGui::PopStyleColor();
   probe::text("mag.line", line);
   probe::text("mag.trust", std::string(magTrustText(h.mag.shown)));
   if (h.mag.samples > 0) {
