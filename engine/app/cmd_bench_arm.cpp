@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "armtracker/conventions.hpp"
-#include "armtracker/eval/heading_deflection.hpp"
+#include "armtracker/eval/disturbed_trial.hpp"
 #include "armtracker/io/arm_recording.hpp"
 #include "armtracker/sim/bench_suites.hpp"
 #include "armtracker/tracking/arm_tracking.hpp"
@@ -76,31 +76,27 @@ std::string degrees(const std::optional<double>& value) {
   return text;
 }
 
-const char* const kDisturbedRow = "%-26s %-6s %4s %6s %5s %6s %5s %5s %5s %6s %6s %6s %6s %6s %6s %6s\n";
+const char* const kDisturbedRow = "%-26s %-6s %4s %6s %5s %6s %5s %5s %5s %6s %6s %6s %6s %6s %6s %6s %7s\n";
 
 // The disturbed suite: per trial the disturbance, the arm's RMSE and the heading deflection
-// (eval/heading_deflection.hpp), then the means and the worst residuals.
+// against the undisturbed twin (eval/disturbed_trial.hpp), then the means and the worst residuals.
 void printDisturbedSuite(const std::vector<sim::BenchTrial>& trials, const ArmTrackingParams& params) {
-  std::printf("\nfilter '%s': heading deflection (deg) from the error of the second before the onset\n",
+  std::printf("\nfilter '%s': heading deflection (deg), the run against the same trial without its disturbance;\n"
+              "wander: that twin's own heading change against the truth from before the onset to +5 s\n",
               params.filter_name.c_str());
   std::printf(kDisturbedRow, "motion", "speed", "seed", "uT", "at s", "for s", "ramp", "sway", "iron", "elbow", "wrist",
-              "peak", "+1 s", "+2 s", "+5 s", "final");
-  std::printf(kDisturbedRow, "", "", "", "", "", "", "s", "deg", "uT", "cm", "cm", "", "", "", "", "");
+              "peak", "+1 s", "+2 s", "+5 s", "final", "wander");
+  std::printf(kDisturbedRow, "", "", "", "", "", "", "s", "deg", "uT", "cm", "cm", "", "", "", "", "", "");
   ErrorSum errors;
   double peak_sum_deg = 0.0;
   double left_sum_deg[3] = {0.0, 0.0, 0.0};
   int temporary = 0;
   std::pair<double, std::string> worst_left_5s{-1.0, ""}, worst_final_stays{-1.0, ""};
   for (const sim::BenchTrial& trial : trials) {
-    const io::ArmRecording recording = trialRecording(trial, params.geometry);
-    const ArmTrack track = trackRecording(recording, params);
-    const ArmErrors e = armErrors(track, recording);
-    std::vector<Eigen::Quaterniond> q_true;
-    q_true.reserve(recording.truth.size());
-    for (const io::ArmTruth& truth : recording.truth) q_true.push_back(truth.q_G_from_upperarm);
+    const eval::DisturbedTrialResult result = eval::evaluateDisturbedTrial(trial, params);
+    const ArmErrors& e = result.errors;
+    const eval::HeadingDeflection& deflection = result.deflection;
     const sim::MagDisturbance& d = trial.sensors.mag_disturbances.front();
-    const eval::HeadingDeflection deflection =
-        eval::headingDeflection(track.t_s, track.q_G_from_upperarm, q_true, d.start_s, d.end_s());
     const std::string motion(sim::motionName(trial.motion.motion));
     const std::string label = motion + " seed " + std::to_string(trial.motion.seed);
     const double sway_deg = *std::max_element(trial.trunk_sway.amplitude_rad.begin(), trial.trunk_sway.amplitude_rad.end()) *
@@ -118,7 +114,8 @@ void printDisturbedSuite(const std::vector<sim::BenchTrial>& trials, const ArmTr
                 std::to_string(trial.motion.seed).c_str(), numbers[0], numbers[1], d.stays() ? "stays" : numbers[2],
                 numbers[3], numbers[4], numbers[5], numbers[6], numbers[7], degrees(deflection.peak_deg).c_str(),
                 degrees(deflection.left_1s_deg).c_str(), degrees(deflection.left_2s_deg).c_str(),
-                degrees(deflection.left_5s_deg).c_str(), degrees(deflection.final_deg).c_str());
+                degrees(deflection.left_5s_deg).c_str(), degrees(deflection.final_deg).c_str(),
+                degrees(result.twin_wander.left_5s_deg).c_str());
     errors.add(e);
     peak_sum_deg += deflection.peak_deg;
     if (d.stays()) {
@@ -138,7 +135,7 @@ void printDisturbedSuite(const std::vector<sim::BenchTrial>& trials, const ArmTr
   std::snprintf(wrist, sizeof wrist, "%.2f", mean.wrist_rmse_m * 100.0);
   std::printf(kDisturbedRow, "mean", "", "", "", "", "", "", "", "", elbow, wrist,
               degrees(meanOf(peak_sum_deg, errors.trials)).c_str(), degrees(meanOf(left_sum_deg[0], temporary)).c_str(),
-              degrees(meanOf(left_sum_deg[1], temporary)).c_str(), degrees(meanOf(left_sum_deg[2], temporary)).c_str(), "");
+              degrees(meanOf(left_sum_deg[1], temporary)).c_str(), degrees(meanOf(left_sum_deg[2], temporary)).c_str(), "", "");
   if (worst_left_5s.first >= 0.0) {
     std::printf("worst +5 s: %.2f deg (%s)\n", worst_left_5s.first, worst_left_5s.second.c_str());
   }

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <random>
 
+#include "armtracker/eval/disturbed_trial.hpp"
 #include "armtracker/eval/heading_deflection.hpp"
 #include "armtracker/filter/robust_ukf.hpp"
 #include "armtracker/filter/sphere_fit.hpp"
@@ -163,18 +164,28 @@ TEST_CASE("robust filter: a field turned at constant strength is distrusted with
   CHECK(*deflection.left_5s_deg < 1.0);
 }
 
+TEST_CASE("disturbed trial: the twin is the same run until the onset, and a trial without a disturbance is refused") {
+  const ArmTrackingParams params;
+  const sim::BenchTrial trial = sim::benchSuite(sim::BenchSuite::kDisturbed, 1).at(1);
+  const eval::DisturbedTrialResult result = eval::evaluateDisturbedTrial(trial, params);
+  // Same seed, same noise: before the field comes the two runs agree, so the deflection's
+  // baseline is nil and all of it is the disturbance's. (Not to rounding: the lever-arm
+  // alignment fits the whole recording, disturbance included, and turns G by a hair.)
+  CHECK(std::abs(result.deflection.baseline_deg) < 1e-3);
+  CHECK(result.deflection.peak_deg > 0.05);
+  sim::BenchTrial undisturbed = trial;
+  undisturbed.sensors.mag_disturbances.clear();
+  CHECK_THROWS_AS(eval::evaluateDisturbedTrial(undisturbed, params), std::invalid_argument);
+}
+
 TEST_CASE("suites: turned fields deflect the heading little, and an uncalibrated 3 uT hard iron costs at most a millimetre") {
   const ArmTrackingParams params;
   double peak_sum = 0.0;
   double worst_left_5s = 0.0;
   const auto trials = sim::benchSuite(sim::BenchSuite::kDisturbed, 1);
   for (const auto& trial : trials) {
-    const io::ArmRecording recording = sim::toRecording(sim::simulateTrial(trial, params.geometry));
-    const ArmTrack track = trackRecording(recording, params);
-    std::vector<Eigen::Quaterniond> truth;
-    for (const io::ArmTruth& t : recording.truth) truth.push_back(t.q_G_from_upperarm);
-    const sim::MagDisturbance& d = trial.sensors.mag_disturbances.front();
-    const auto deflection = eval::headingDeflection(track.t_s, track.q_G_from_upperarm, truth, d.start_s, d.end_s());
+    // Against the undisturbed twin (eval/disturbed_trial.hpp): what the disturbance alone did.
+    const eval::HeadingDeflection deflection = eval::evaluateDisturbedTrial(trial, params).deflection;
     peak_sum += deflection.peak_deg;
     if (deflection.left_5s_deg) worst_left_5s = std::max(worst_left_5s, *deflection.left_5s_deg);
   }
@@ -184,8 +195,8 @@ TEST_CASE("suites: turned fields deflect the heading little, and an uncalibrated
   std::printf("disturbed suite: mean peak %.2f deg, worst left after 5 s %.2f deg; clean %.2f / %.2f cm, "
               "hard iron %.2f / %.2f cm (elbow / wrist)\n",
               mean_peak, worst_left_5s, clean.elbow_cm, clean.wrist_cm, hard_iron.elbow_cm, hard_iron.wrist_cm);
-  CHECK(mean_peak < 1.0);      // measured 0.64; the filter without the turning test: 6.15
-  CHECK(worst_left_5s < 2.5);  // measured 2.14 (hard iron 5 µT); before: 9.5
+  CHECK(mean_peak < 1.0);      // measured 0.48; the filter without the turning test: ~6
+  CHECK(worst_left_5s < 1.5);  // the issue's bound on every trial; measured 0.84
   CHECK(clean.elbow_cm < 0.62);
   CHECK(clean.wrist_cm < 1.08);
   CHECK(hard_iron.elbow_cm < clean.elbow_cm + 0.1);

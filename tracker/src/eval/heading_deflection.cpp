@@ -16,11 +16,11 @@ double headingError_rad(const Eigen::Quaterniond& q_est, const Eigen::Quaternion
 }
 
 HeadingDeflection headingDeflection(std::span<const double> t_s, std::span<const Eigen::Quaterniond> q_est,
-                                    std::span<const Eigen::Quaterniond> q_true, double onset_s, double end_s) {
-  if (q_est.size() != t_s.size() || q_true.size() != t_s.size()) {
+                                    std::span<const Eigen::Quaterniond> q_reference, double onset_s, double end_s) {
+  if (q_est.size() != t_s.size() || q_reference.size() != t_s.size()) {
     throw std::invalid_argument("headingDeflection: " + std::to_string(t_s.size()) + " times, " +
-                                std::to_string(q_est.size()) + " estimates, " + std::to_string(q_true.size()) +
-                                " truths, expected one size");
+                                std::to_string(q_est.size()) + " estimates, " + std::to_string(q_reference.size()) +
+                                " references, expected one size");
   }
   if (std::isnan(onset_s) || std::isnan(end_s) || end_s < onset_s) {
     throw std::invalid_argument("headingDeflection: onset_s = " + std::to_string(onset_s) +
@@ -36,7 +36,7 @@ HeadingDeflection headingDeflection(std::span<const double> t_s, std::span<const
       break;
     }
     if (t_s[i] < onset_s - kBaselineS) continue;
-    const double error_rad = headingError_rad(q_est[i], q_true[i]);
+    const double error_rad = headingError_rad(q_est[i], q_reference[i]);
     sum_sin += std::sin(error_rad);
     sum_cos += std::cos(error_rad);
     ++baseline_samples;
@@ -51,7 +51,7 @@ HeadingDeflection headingDeflection(std::span<const double> t_s, std::span<const
   }
   const double baseline_rad = std::atan2(sum_sin, sum_cos);
   const auto deflection_deg = [&](std::size_t i) {
-    return std::abs(so3::wrapAngle(headingError_rad(q_est[i], q_true[i]) - baseline_rad)) * kDegPerRad;
+    return std::abs(so3::wrapAngle(headingError_rad(q_est[i], q_reference[i]) - baseline_rad)) * kDegPerRad;
   };
   HeadingDeflection out;
   out.baseline_deg = baseline_rad * kDegPerRad;

@@ -232,10 +232,12 @@ void RobustUkf::fitHardIron(const Eigen::Vector3d& mag_sensor_ut, double rate_ra
   state_.mag_fit_countdown = kReadingsPerSolve;
   const std::optional<RecursiveSphereFit::Estimate> fit =
       state_.mag_fit.solve({params_.mag_initial_hard_iron_std_ut, state_.mag_norm_initial_ut, 0.2}, correlatedReadings(dt_s));
-  // Used once the motion has told more than the prior did (every direction's std below half
-  // the prior's) and the sphere holds; until then h stays at the prior's zero.
+  // Used once the sphere holds and the fit, widened for its correlated readings, is no less
+  // certain than the prior in any direction; until then h stays at the prior's zero. (Waiting
+  // for half the prior's std instead left a 5 µT hard iron unused through whole trials of
+  // motion that turns the sensor about one axis, the heading wandering meanwhile.)
   if (!fit || fit->residual_per_reading > params_.mag_fit_max_residual ||
-      fit->centre_covariance.diagonal().maxCoeff() > 0.25 * square(params_.mag_initial_hard_iron_std_ut)) {
+      fit->centre_covariance.diagonal().maxCoeff() > square(params_.mag_initial_hard_iron_std_ut)) {
     return;
   }
   state_.mag_hard_iron_ut = fit->centre;

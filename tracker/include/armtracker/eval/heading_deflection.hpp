@@ -3,7 +3,8 @@
 // is left after the disturbance is gone (the simulator's disturbed suite, sim/bench_suites.hpp).
 //
 // The heading error at each sample is the twist about z of G of the error rotation in G,
-// e = q_est ⊗ q_true⁻¹: 2·atan2(e_z, e_w), wrapped to (−180°, 180°] (signed, unlike the BROAD
+// e = q_est ⊗ q_reference⁻¹ (the reference is the truth, or the same tracker's output on the
+// trial without its disturbance: eval/disturbed_trial.hpp): 2·atan2(e_z, e_w), wrapped to (−180°, 180°] (signed, unlike the BROAD
 // heading error of orientation_metrics.hpp). Its baseline is the circular mean over the samples
 // in [onset − 1 s, onset): the error the estimate already had, which the disturbance did not
 // cause. The deflection is the heading error minus the baseline, wrapped; the results are its
@@ -34,10 +35,10 @@ struct HeadingDeflection {
 // (−π, π] (header comment).
 double headingError_rad(const Eigen::Quaterniond& q_est, const Eigen::Quaterniond& q_true);
 
-// t_s increasing; the three spans of one size. Throws std::invalid_argument when the sizes
+// t_s increasing; the three spans of one size; q_reference is the truth or another estimate. Throws std::invalid_argument when the sizes
 // differ, onset_s or end_s is not a number, end_s < onset_s, no sample lies in
 // [onset_s − 1, onset_s) or none at or after onset_s.
 HeadingDeflection headingDeflection(std::span<const double> t_s, std::span<const Eigen::Quaterniond> q_est,
-                                    std::span<const Eigen::Quaterniond> q_true, double onset_s, double end_s);
+                                    std::span<const Eigen::Quaterniond> q_reference, double onset_s, double end_s);
 
 }  // namespace armtracker::eval
