@@ -69,9 +69,9 @@ bool consistent(const ArmState& s) {
 
 TEST_CASE("LiveArmTracker gives trackRecording's states once the T-pose window is over") {
   const io::ArmRecording recording = simulatedRecording(8.0, 3);
-  // Live tracking is causal: the batch run to match is the one without the lever-arm fit.
+  // The batch run to match is the live tracker's pass alone, without what hindsight adds.
   ArmTrackingParams params;
-  params.lever_arm_alignment = false;
+  params.hindsight = false;
   const ArmTrack batch = trackRecording(recording, params);
   LiveArmTracker live(params);
   std::size_t initialising = 0;
@@ -143,7 +143,7 @@ io::ArmRecording motionThenTPose(unsigned seed) {
 TEST_CASE("after a moving start, live and batch take G from the still T-pose at 4 s and agree sample by sample") {
   const io::ArmRecording recording = motionThenTPose(11);
   ArmTrackingParams params;
-  params.lever_arm_alignment = false;  // causal, as live
+  params.hindsight = false;  // the live tracker's pass alone, as live
   const ArmTrack batch = trackRecording(recording, params);
   // The T-pose is reached at rest at 4 s, so the first still window ends near 6.5 s: up to
   // 0.3 s sooner, as the minimum-jerk approach's last tenths move less than the tremor limits

@@ -180,9 +180,9 @@ TEST_CASE("Pipeline over the virtual device: the live states equal batch trackin
   // The link carries whole microseconds; the batch run gets the same stamps, so both fix the
   // T-pose reference at the same sample.
   for (ImuSample& imu : recording.samples) imu.t_s = static_cast<double>(std::llround(imu.t_s * 1e6)) * 1e-6;
-  // Live tracking is causal: the batch run to match is the one without the lever-arm fit.
+  // The batch run to match is the live tracker's pass alone, without what hindsight adds.
   ArmTrackingParams causal;
-  causal.lever_arm_alignment = false;
+  causal.hindsight = false;
   const ArmTrack batch = trackRecording(recording, causal);
 
   std::vector<pipeline::ArmState> states;  // written by the worker, read after stop()
@@ -285,9 +285,9 @@ TEST_CASE("Pipeline over a virtual UM7 (its own protocol over the pty): the orie
       sim::toRecording(sim::simulate(sim::ArmTrajectory(spec), stream.sensors, stream.geometry, stream.seconds, spec.seed));
   // The UM7's time registers are floats.
   for (ImuSample& imu : recording.samples) imu.t_s = static_cast<double>(static_cast<float>(imu.t_s));
-  // Live tracking is causal: the batch run to match is the one without the lever-arm fit.
+  // The batch run to match is the live tracker's pass alone, without what hindsight adds.
   ArmTrackingParams causal;
-  causal.lever_arm_alignment = false;
+  causal.hindsight = false;
   const ArmTrack batch = trackRecording(recording, causal);
 
   std::vector<pipeline::ArmState> states;

@@ -232,9 +232,9 @@ TEST_CASE("ReplaySource: a seek while paused is carried out (the state at the ta
 
 TEST_CASE("Pipeline over a replay gives trackRecording's states, and a looping replay restarts the tracking") {
   const io::ArmRecording recording = recordingOf(4.0, 2);
-  // Live tracking is causal: the batch run to match is the one without the lever-arm fit.
+  // The batch run to match is the live tracker's pass alone, without what hindsight adds.
   ArmTrackingParams causal;
-  causal.lever_arm_alignment = false;
+  causal.hindsight = false;
   const ArmTrack batch = trackRecording(recording, causal);
   auto control = std::make_shared<ReplayControl>();
   control->setSpeed(50.0);

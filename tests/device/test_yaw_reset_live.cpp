@@ -48,7 +48,7 @@ io::RecordRow recordRow(const ArmState& state, const RawSample& sample) {
 TEST_CASE("yaw reset live: LiveArmTracker and trackRecording agree sample by sample with a reset, and its state says so") {
   io::ArmRecording recording = test::turnedTPoseRecording(8);
   ArmTrackingParams params;
-  params.lever_arm_alignment = false;  // causal, as live
+  params.hindsight = false;  // the live tracker's pass alone, as live
   recording.yaw_reset_t_s = {test::kTurnedTPoseResetS};
   const std::size_t k = io::yawResetSamples(recording).front();
   const ArmTrack batch = trackRecording(recording, params);
@@ -82,7 +82,7 @@ TEST_CASE("yaw reset live: LiveArmTracker and trackRecording agree sample by sam
 TEST_CASE("yaw reset live: recorded by the recorder, read back and tracked, the recording gives the live states") {
   const io::ArmRecording source = test::turnedTPoseRecording(9);
   ArmTrackingParams params;
-  params.lever_arm_alignment = false;
+  params.hindsight = false;  // the live tracker's pass alone, as live
   const std::size_t k = static_cast<std::size_t>(test::kTurnedTPoseResetS * 100.0) + 7;  // any sample after G
   const auto file = std::filesystem::temp_directory_path() / "armtracker-yaw-reset-recorder.csv";
   std::vector<ArmState> states;

@@ -45,16 +45,15 @@ std::unique_ptr<OrientationFilter> rebuildKeepingState(const OrientationFilter& 
 
 void LiveArmTracker::setFilterConfig(const FilterConfig& config) {
   FilterConfig tracking_config = config;
-  tracking_config.setForTracking();  // as makeTrackingFilter: G comes from the T-pose
+  tracking_config.setForTracking();  // as ArmTracker makes it: G comes from the T-pose
   tracking_config.robust.validate();
   tracking_config.paper.validate();
   tracking_config.madgwick.validate();
-  filter_ = rebuildKeepingState(*filter_, tracking_config);
-  params_.filters = config;
+  tracker_.replaceFilter(rebuildKeepingState(tracker_.filter(), tracking_config));
 }
 
 void LiveArmTracker::fillFilterDiagnostics(FilterDiagnosticsSample& out) const {
-  if (const auto* robust = dynamic_cast<const RobustUkf*>(filter_.get())) {
+  if (const auto* robust = dynamic_cast<const RobustUkf*>(&tracker_.filter())) {
     const RobustUkfDiagnostics& d = robust->diagnostics();
     if (d.accel_used) out.accel_nis = d.accel_nis;
     if (d.mag_used || d.mag_nis > 0.0) {  // a gated update has its NIS (above the gate) too
@@ -63,7 +62,7 @@ void LiveArmTracker::fillFilterDiagnostics(FilterDiagnosticsSample& out) const {
     }
     out.mag_trust = d.mag_trust;
     out.at_rest = d.at_rest;
-  } else if (const auto* paper = dynamic_cast<const PaperUkf*>(filter_.get())) {
+  } else if (const auto* paper = dynamic_cast<const PaperUkf*>(&tracker_.filter())) {
     const PaperUkfDiagnostics& d = paper->diagnostics();
     out.paper_rows = d.measured_rows;
     if (d.measured_rows > 0) out.accel_nis = d.nis;

@@ -7,6 +7,7 @@
 #include "armtracker/conventions.hpp"
 #include "armtracker/filter/param_checks.hpp"
 #include "armtracker/math/so3.hpp"
+#include "armtracker/tracking/arm_tracker.hpp"
 
 namespace armtracker {
 
@@ -100,41 +101,6 @@ bool TPoseWindowSearch::push(const ImuSample& sample) {
   return last_check_.status == calibration::TPoseWindowStatus::kOk;
 }
 
-namespace {
-
-// Why no window passed, for NoTPoseError: what the best window showed and what to do.
-std::string noTPoseReason(const TPoseWindowSearch& search, const ArmTrackingParams& params) {
-  char text[512];
-  const double window_s = params.tpose_alignment_s;
-  const double tilt_deg = params.tpose_check.max_arm_tilt_rad * kDegPerRad;
-  const calibration::TPoseWindowCheck& best = search.bestCheck();
-  const double elevation_deg = best.upper_arm_elevation_rad * kDegPerRad;
-  std::string detail;
-  switch (best.status) {
-    case calibration::TPoseWindowStatus::kNotHorizontal:
-      std::snprintf(text, sizeof text, "the arm was held still, but at best %.0f° %s horizontal", std::abs(elevation_deg),
-                    elevation_deg < 0.0 ? "below" : "above");
-      detail = text;
-      break;
-    case calibration::TPoseWindowStatus::kMoving:
-      std::snprintf(text, sizeof text, "the arm never held still for %.1f s", window_s);
-      detail = text;
-      break;
-    case calibration::TPoseWindowStatus::kTooShort:
-    case calibration::TPoseWindowStatus::kOk:
-      std::snprintf(text, sizeof text, "the recording has no %.1f s window with enough usable samples", window_s);
-      detail = text;
-      break;
-  }
-  std::snprintf(text, sizeof text,
-                "no still T-pose to define G (expected %.1f s with the arm still and the upper arm within %.0f° of "
-                "horizontal): %s; record again starting in a T-pose, or track with --init accmag",
-                window_s, tilt_deg, detail.c_str());
-  return text;
-}
-
-}  // namespace
-
 ImuSample calibratedSample(const ImuSample& sample, const ArmTrackingParams& params) {
   ImuSample out = sample;
   if (params.gyro_bias_sensor_rad_s) out.gyro_sensor_rad_s -= *params.gyro_bias_sensor_rad_s;
@@ -172,87 +138,72 @@ void OutputFrame::resetHeading(const Eigen::Quaterniond& q_enu_from_imu) {
   q_G_from_G0_ = Eigen::AngleAxisd(-headingAboutVertical_rad(q_G0_from_upperarm), Eigen::Vector3d::UnitZ());
 }
 
+Eigen::Quaterniond leverArmMounting(const calibration::LeverArmFit& fit, const Eigen::Quaterniond& q_arm_from_imu_tilt) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(-fit.yaw_applied_rad, Eigen::Vector3d::UnitZ())) * q_arm_from_imu_tilt;
+}
+
 ArmTrack trackRecording(const io::ArmRecording& recording, const ArmTrackingParams& params) {
-  params.validate();
   const bool measured_angle = !recording.elbow_rad.empty();
   if (!measured_angle && recording.pot_raw.empty()) {
     throw std::invalid_argument("the recording has neither elbow_deg nor pot_raw: no elbow angle to track");
   }
-  // The filter always works in ENU; G is defined here. With kTPose, G is the arm's frame in
-  // the initial T-pose: q_G_from_arm(t) = M ⊗ q_tpose⁻¹ ⊗ q_enu_from_imu(t) ⊗ M⁻¹, where
-  // q_tpose is the filter's estimate at the end of the T-pose window (converged, rather than
-  // one raw sample) and M = q_arm_from_imu the tilt alignment. Samples of the window are
-  // output once the window is over: it is the calibration phase.
-  FilterConfig config = params.filters;
-  config.setForTracking();
-  auto filter = makeFilter(params.filter_name, config);
-  const bool tpose = params.init == InitMode::kTPose;
-  // With a window, G waits for the first one that is a still T-pose (TPoseWindowSearch); the
-  // filter runs from the first sample all the same, so it has converged by then.
-  const bool align = tpose && params.tpose_alignment_s > 0.0;
-  std::optional<TPoseWindowSearch> search;
-  if (align) search.emplace(params.tpose_alignment_s, upperArmAxisSensor(params.geometry), params.tpose_check);
+  // The live tracker over the samples: what a viewer connected from the first sample shows.
+  ArmTracker tracker(params);
   const std::size_t n = recording.samples.size();
-  std::vector<ImuSample> samples;
-  samples.reserve(n);
-  std::vector<Eigen::Quaterniond> q_enu_from_imu;
-  q_enu_from_imu.reserve(n);
-  Eigen::Quaterniond q_imu_tpose_from_enu = Eigen::Quaterniond::Identity();
-  std::size_t tpose_end = 0;
-  bool reference_set = !tpose;
-  // The T-pose's means over its window as the filter saw it (sensor corrections applied), so
-  // the gyro mean is the bias the corrections left.
-  TPoseMeans means;
-  for (std::size_t i = 0; i < n; ++i) {
-    samples.push_back(calibratedSample(recording.samples[i], params));
-    filter->update(samples.back());
-    q_enu_from_imu.push_back(filter->orientation());
-    if (!reference_set && (!align || search->push(samples.back()))) {
-      q_imu_tpose_from_enu = filter->orientation().conjugate();
-      tpose_end = i + 1;
-      reference_set = true;
-      if (align) means = tposeMeans(search->window());
-    }
-  }
-  if (!reference_set && n > 0) throw NoTPoseError(noTPoseReason(*search, params));
-  Eigen::Quaterniond m_arm_from_imu = align ? tiltAlignment(means) : Eigen::Quaterniond::Identity();
-  ArmTrack track;
-  track.reference_index = tpose ? (tpose_end > 0 ? tpose_end - 1 : 0) : 0;
-  if (align && params.lever_arm_alignment) {
-    // The mounting's turn about the vertical, from the motion that followed (lever_arm.hpp).
-    track.lever_arm = calibration::fitLeverArm(samples, q_enu_from_imu, tpose_end, means.gyro_rad_s,
-                                               means.accel_mps2.norm(), m_arm_from_imu, params.geometry,
-                                               params.lever_arm);
-    if (track.lever_arm->valid) {
-      m_arm_from_imu =
-          Eigen::Quaterniond(Eigen::AngleAxisd(-track.lever_arm->yaw_applied_rad, Eigen::Vector3d::UnitZ())) *
-          m_arm_from_imu;
-    }
-  }
-  OutputFrame frame;
-  frame.setReference(q_imu_tpose_from_enu, m_arm_from_imu);
   const std::vector<std::size_t> resets = io::yawResetSamples(recording);
   auto next_reset = resets.begin();
+  ArmTrack track;
   track.t_s.reserve(n);
   track.q_G_from_upperarm.reserve(n);
+  std::vector<Eigen::Quaterniond> q_enu_from_imu;
+  q_enu_from_imu.reserve(n);
+  bool reference_set = false;
   for (std::size_t i = 0; i < n; ++i) {
-    if (next_reset != resets.end() && *next_reset == i) {
-      ++next_reset;
-      // Live, a reset before G is fixed finds no frame to turn (LiveArmTracker): the same here.
-      if (i >= track.reference_index) {
-        frame.resetHeading(q_enu_from_imu[i]);
-        track.yaw_reset_indices.push_back(i);
-      }
+    ArmTrackerInput input;
+    input.imu = recording.samples[i];
+    if (measured_angle) {
+      input.elbow_rad = recording.elbow_rad[i];
+    } else {
+      input.pot_counts = static_cast<double>(recording.pot_raw[i]);
+    }
+    input.yaw_reset = next_reset != resets.end() && *next_reset == i;
+    if (input.yaw_reset) ++next_reset;
+    const ArmTrackerOutput out = tracker.update(input);
+    if (out.reference_set && !reference_set) {
+      track.reference_index = i;
+      reference_set = true;
+    }
+    if (out.yaw_reset) track.yaw_reset_indices.push_back(i);
+    q_enu_from_imu.push_back(out.q_enu_from_imu);
+    track.t_s.push_back(out.t_s);
+    track.q_G_from_upperarm.push_back(out.q_G_from_upperarm);
+    track.elbow_rad.push_back(out.elbow_rad);
+    track.elbow_G_m.push_back(out.elbow_G_m);
+    track.wrist_G_m.push_back(out.wrist_G_m);
+  }
+  if (!reference_set && n > 0) throw NoTPoseError(tracker.noTPoseReason());
+  track.lever_arm = tracker.leverArmFit();
+  if (!params.hindsight) return track;
+
+  // Hindsight: the lever-arm fit over the whole motion (live, it sharpens as the motion comes),
+  // and G for the samples before it was fixed too (live, those show the T-pose). The frame is
+  // rebuilt with the final mounting and the same resets at the same samples.
+  const Eigen::Quaterniond m_arm_from_imu = track.lever_arm && track.lever_arm->valid
+                                                ? leverArmMounting(*track.lever_arm, tracker.mountingTilt())
+                                                : tracker.mountingTilt();
+  OutputFrame frame;
+  frame.setReference(tracker.qImuTposeFromEnu(), m_arm_from_imu);
+  auto reset = track.yaw_reset_indices.begin();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (reset != track.yaw_reset_indices.end() && *reset == i) {
+      ++reset;
+      frame.resetHeading(q_enu_from_imu[i]);
     }
     const Eigen::Quaterniond q = frame.upperArmInG(q_enu_from_imu[i]);
-    const double elbow = measured_angle ? recording.elbow_rad[i]
-                                        : calibration::elbowAngle_rad(params.pot, static_cast<double>(recording.pot_raw[i]));
-    const ArmPose pose = armPose(q, elbow, params.geometry);
-    track.t_s.push_back(recording.samples[i].t_s);
-    track.q_G_from_upperarm.push_back(q);
-    track.elbow_rad.push_back(elbow);
-    track.elbow_G_m.push_back(pose.elbow_world_m);
-    track.wrist_G_m.push_back(pose.wrist_world_m);
+    const ArmPose pose = armPose(q, track.elbow_rad[i], params.geometry);
+    track.q_G_from_upperarm[i] = q;
+    track.elbow_G_m[i] = pose.elbow_world_m;
+    track.wrist_G_m[i] = pose.wrist_world_m;
   }
   return track;
 }

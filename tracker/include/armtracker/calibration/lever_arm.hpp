@@ -32,8 +32,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstddef>
-#include <span>
 #include <string>
+#include <vector>
 
 #include "armtracker/conventions.hpp"
 #include "armtracker/kinematics/arm_kinematics.hpp"
@@ -55,7 +55,8 @@ struct LeverArmParams {
   // model puts it (the case sits off the hinge's line, so its offset from the bone has a part
   // across z_IMU that reads as yaw) and is refused rather than applied. Default 8° (2.7 prior standard deviations). Range (0, π/2].
   double max_yaw_rad = 8.0 * kRadPerDeg;
-  // Jackknife blocks: consecutive, equal parts of the fitted span. Default 10. Range [3, 100].
+  // Jackknife blocks: the fewest consecutive parts of the fitted motion (LeverArmEstimator keeps
+  // between this and twice this many). Default 10. Range [3, 100].
   std::size_t jackknife_blocks = 10;
   // The fitted distance along the bone, as a fraction of l_u, must lie in this range; outside
   // it the motion is not a rotation about a fixed shoulder (the trunk moved, or the sensor is
@@ -84,17 +85,45 @@ struct LeverArmFit {
   std::size_t samples = 0;
 };
 
-// Fits r over samples [first, samples.size() − 1): sample k's interval uses gyro readings k
-// and k+1, each the mean rate over the interval that ends at its time (sensor_model.hpp), so
-// ω(t_k) ≈ (ω_k + ω_{k+1})/2 and ω̇(t_k) ≈ (ω_{k+1} − ω_k)/Δt. q_enu_from_imu[k] is the
-// filter's orientation after sample k, gyro_bias the bias to remove from the gyro,
-// gravity_mps2 the magnitude the T-pose measured, q_arm_from_imu_tilt the T-pose's tilt
-// alignment. Samples with a non-finite reading or a time step outside (0, 0.1] s are skipped.
-// Never throws on data; a fit without enough signal or with an implausible lever is returned
-// with valid = false and a refusal naming why.
-LeverArmFit fitLeverArm(std::span<const ImuSample> samples, std::span<const Eigen::Quaterniond> q_enu_from_imu,
-                        std::size_t first, const Eigen::Vector3d& gyro_bias_rad_s, double gravity_mps2,
-                        const Eigen::Quaterniond& q_arm_from_imu_tilt, const ArmGeometry& geometry,
-                        const LeverArmParams& params);
+// The fit as the motion comes, for the live tracker (tracking/arm_tracker.hpp): add() each
+// interval between two samples, fit() whenever an estimate is wanted. It keeps the normal
+// equations per block of consecutive intervals for the jackknife: blocks of 10 intervals at
+// first, and whenever there are twice jackknife_blocks full ones, neighbours merge pairwise
+// (blocks twice as long), so the jackknife always has between jackknife_blocks and twice that
+// many parts, each a stretch of the motion, at a fixed cost per interval.
+class LeverArmEstimator {
+ public:
+  // gyro_bias_rad_s: the bias to remove from the gyro; gravity_mps2: the magnitude the T-pose
+  // measured; q_arm_from_imu_tilt: the T-pose's tilt alignment. Validates params (throws
+  // std::invalid_argument naming the field).
+  LeverArmEstimator(const Eigen::Vector3d& gyro_bias_rad_s, double gravity_mps2,
+                    const Eigen::Quaterniond& q_arm_from_imu_tilt, const ArmGeometry& geometry,
+                    const LeverArmParams& params);
+  // The interval from `sample` (q_enu_from_imu: the filter's orientation after it) to `next`.
+  // The gyro readings are each the mean rate over the interval that ends at their time
+  // (sensor_model.hpp), so ω(t) ≈ (ω + ω_next)/2 and ω̇(t) ≈ (ω_next − ω)/Δt. An interval with a
+  // non-finite reading or a time step outside (0, 0.1] s is skipped.
+  void add(const ImuSample& sample, const Eigen::Quaterniond& q_enu_from_imu, const ImuSample& next);
+  // The fit over every interval added so far. Never throws: without enough signal, or with an
+  // implausible lever, valid = false and a refusal naming why.
+  LeverArmFit fit() const;
+  std::size_t intervals() const { return intervals_; }
+
+ private:
+  // Normal equations of f − Rᵀg = A r + b, unknowns (r, b).
+  struct Normal {
+    Eigen::Matrix<double, 6, 6> lhs = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> rhs = Eigen::Matrix<double, 6, 1>::Zero();
+  };
+  Eigen::Vector3d gyro_bias_rad_s_;
+  Eigen::Vector3d gravity_enu_mps2_;
+  Eigen::Quaterniond q_arm_from_imu_tilt_;
+  ArmGeometry geometry_;
+  LeverArmParams params_;
+  std::vector<Normal> blocks_;         // the last one may be partly filled
+  std::size_t block_intervals_ = 10;   // a full block's intervals
+  std::size_t in_last_block_ = 0;
+  std::size_t intervals_ = 0;
+};
 
 }  // namespace armtracker::calibration

@@ -39,10 +39,15 @@ struct ArmTrackingParams {
   // With kTPose and tpose_alignment_s > 0: what makes a window a still T-pose (tpose.hpp).
   calibration::TPoseWindowParams tpose_check{};
   // With the T-pose alignment: also turn G about its vertical so that x runs along the bone
-  // as the accelerometer's lever arm shows it over the whole recording (lever_arm.hpp), by
-  // as much as the fit's confidence allows. false keeps the T-pose's tilt alignment alone.
+  // as the accelerometer's lever arm shows it over the motion so far (lever_arm.hpp, fitted
+  // online), by as much as the fit's confidence allows. false keeps the tilt alignment alone.
   bool lever_arm_alignment = true;
   calibration::LeverArmParams lever_arm{};
+  // trackRecording only: after the live tracker's pass (tracking/arm_tracker.hpp), what only
+  // hindsight can do: apply the lever-arm fit over the whole recording to every sample, and
+  // map the samples before G was fixed into it. false gives exactly what the live tracker
+  // gave on the same samples.
+  bool hindsight = true;
   // Sensor corrections the calibration wizard measured (calibration/profile.hpp), applied to
   // every sample before the filter: the gyro bias (rad/s, sensor frame) is subtracted, the
   // magnetometer's hard and soft iron removed. Unset (default): the readings go in as they are.
@@ -116,6 +121,9 @@ TPoseMeans tposeMeans(std::span<const ImuSample> window);
 // about the vertical is not observable in one still pose). Identity for a zero mean.
 Eigen::Quaterniond tiltAlignment(const TPoseMeans& means);
 
+// The mounting alignment with a valid lever-arm fit's turn: R_z(−yaw_applied) ⊗ q_tilt.
+Eigen::Quaterniond leverArmMounting(const calibration::LeverArmFit& fit, const Eigen::Quaterniond& q_arm_from_imu_tilt);
+
 // The upper arm's long axis (shoulder to elbow) in the sensor frame: +x on a right arm, −x
 // on a left one (arm_kinematics.hpp).
 Eigen::Vector3d upperArmAxisSensor(const ArmGeometry& geometry);
@@ -145,6 +153,9 @@ class OutputFrame {
  public:
   // G0: the T-pose reference and the mounting alignment; clears any yaw reset.
   void setReference(const Eigen::Quaterniond& q_imu_tpose_from_enu, const Eigen::Quaterniond& m_arm_from_imu);
+  // A better mounting alignment (the lever-arm fit sharpened): the T-pose reference and the
+  // yaw resets' turn are kept.
+  void setMounting(const Eigen::Quaterniond& m_arm_from_imu) { m_arm_from_imu_ = m_arm_from_imu; }
   Eigen::Quaterniond upperArmInG(const Eigen::Quaterniond& q_enu_from_imu) const;
   // The yaw reset at a sample whose estimate is q_enu_from_imu: afterwards
   // headingAboutVertical_rad(upperArmInG(q_enu_from_imu)) = 0. Where that heading is undefined
