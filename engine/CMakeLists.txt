@@ -20,7 +20,10 @@ foreach(dir ${ARMTRACKER_ENGINE_PARTS})
   endif()
 endforeach()
 
+# The command line is parsed by CLI11 (Debian's libcli11-dev, header-only): each subcommand
+# declares its options and CLI11 makes the --help from them.
+find_package(CLI11 2.1 CONFIG REQUIRED)
 file(GLOB ARMTRACKER_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(armtracker ${ARMTRACKER_APP_SOURCES})
-target_link_libraries(armtracker PRIVATE armtracker_core ${ARMTRACKER_ENGINE_LIBS})
+target_link_libraries(armtracker PRIVATE armtracker_core ${ARMTRACKER_ENGINE_LIBS} CLI11::CLI11)
 target_compile_options(armtracker PRIVATE ${ARMTRACKER_WARNINGS})

@@ -1,12 +1,15 @@
-// armtracker bench broad DIR: accuracy on the BROAD benchmark's trials, per filter.
+// armtracker bench, the benchmarks' group, and bench broad DIR: accuracy on the BROAD benchmark's trials, per
+// filter (bench arm: cmd_bench_arm.cpp).
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "armtracker/eval/orientation_metrics.hpp"
 #include "armtracker/io/imu_csv.hpp"
+#include "cli_errors.hpp"
 #include "commands.hpp"
 #include "filter_options.hpp"
 #include "run_filter.hpp"
@@ -39,13 +42,15 @@ std::vector<Trial> loadTrials(const std::filesystem::path& dir) {
   return trials;
 }
 
-int benchBroad(const Args& args) {
-  if (args.positional().size() != 2) throw UsageError("bench broad needs the directory of the trials");
-  const std::filesystem::path dir = args.positional()[1];
-  const FilterConfig config = filterConfigFromArgs(args);
-  std::vector<std::string> names = args.values("--filter");
-  if (names.empty()) names = filterNames();
-  for (const auto& n : names) makeFilter(n, config);  // unknown names fail before the long part
+struct BroadArgs {
+  std::string dir;
+  FilterArgs filter;
+};
+
+int benchBroad(const BroadArgs& args) {
+  const std::filesystem::path dir = args.dir;
+  const FilterConfig config = filterConfig(args.filter);
+  const std::vector<std::string> names = args.filter.names.empty() ? filterNames() : args.filter.names;
 
   const std::vector<Trial> trials = loadTrials(dir);
   std::printf("BROAD benchmark (Laidig, Caruso, Cereatti, Seel 2021, CC BY 4.0): %zu trials in %s\n", trials.size(),
@@ -92,26 +97,18 @@ int benchBroad(const Args& args) {
 
 }  // namespace
 
-int runBench(const std::vector<std::string>& words) {
-  const Args args(words, {"--filter", "--params", "--upper-arm", "--forearm", "--side", "--init", "--lever-arm", "--seeds",
-                                  "--suite"},
-                  {});
-  if (args.helpRequested()) {
-    printUsage("bench", SharedOptions::kFilter);
-    return 0;
-  }
-  if (args.positional().empty()) throw UsageError("which benchmark? expected 'broad DIR' or 'arm'");
-  if (args.positional()[0] == "broad") {
-    for (const char* option : {"--seeds", "--suite"}) {
-      if (args.has(option)) throw UsageError(std::string(option) + " goes with bench arm");
-    }
-    return benchBroad(args);
-  }
-  if (args.positional()[0] == "arm") {
-    if (args.positional().size() != 1) throw UsageError("bench arm takes no directory");
-    return runBenchArm(args);
-  }
-  throw UsageError("unknown benchmark '" + args.positional()[0] + "', expected 'broad' or 'arm'");
+void addBench(CLI::App& app, Commands& commands) {
+  CLI::App* bench = app.add_subcommand("bench", "accuracy and speed benchmarks: bench broad DIR, bench arm");
+  bench->require_subcommand(1);
+  auto args = std::make_shared<BroadArgs>();
+  CLI::App* broad = bench->add_subcommand("broad", "the filters over the BROAD benchmark's trials (Laidig et al. 2021)");
+  broad->footer(
+      "Runs each filter over every trial CSV in DIR and prints per-trial and mean total / heading /\n"
+      "inclination RMSE in degrees over the movement phases, and the time per sample.");
+  broad->add_option("dir", args->dir, "the directory of the trial CSVs")->type_name("DIR")->required();
+  addFilterOptions(*broad, args->filter, FilterCount::kEach, filterNames());
+  commands.push_back({broad, [args] { return benchBroad(*args); }});
+  addBenchArm(*bench, commands);
 }
 
 }  // namespace armtracker::cli

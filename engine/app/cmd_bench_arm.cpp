@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -15,8 +16,10 @@
 #include "armtracker/sim/bench_suites.hpp"
 #include "armtracker/tracking/arm_tracking.hpp"
 #include "arm_error_table.hpp"
-#include "cli_args.hpp"
+#include "cli_errors.hpp"
 #include "commands.hpp"
+#include "option_checks.hpp"
+#include "progress.hpp"
 #include "tracking_options.hpp"
 
 namespace armtracker::cli {
@@ -49,16 +52,20 @@ io::ArmRecording trialRecording(const sim::BenchTrial& trial, const ArmGeometry&
 }
 
 // The clean and hard-iron suites: mean of per-trial RMSE per motion, per speed and overall.
-void printRmseSuite(const std::vector<sim::BenchTrial>& trials, const ArmTrackingParams& params) {
+// `progress` counts the trials from `trials_before` (the filters run before this one).
+void printRmseSuite(const std::vector<sim::BenchTrial>& trials, const ArmTrackingParams& params, Progress& progress,
+                    std::size_t trials_before) {
   std::map<std::string, ErrorSum> by_motion, by_speed;
   ErrorSum all;
   for (const sim::BenchTrial& trial : trials) {
+    progress.update(++trials_before);
     const io::ArmRecording recording = trialRecording(trial, params.geometry);
     const ArmErrors e = armErrors(trackRecording(recording, params), recording);
     by_motion[std::string(sim::motionName(trial.motion.motion))].add(e);
     by_speed[std::string(sim::speedName(trial.motion.speed))].add(e);
     all.add(e);
   }
+  progress.clear();  // the table goes where the progress line was
   std::printf("\nfilter '%s': mean of per-trial RMSE\n", params.filter_name.c_str());
   printArmErrorHeader("");
   for (const auto& [label, sum] : by_motion) printArmErrors(label.c_str(), sum.mean());
@@ -76,11 +83,15 @@ std::string degrees(const std::optional<double>& value) {
   return text;
 }
 
+const std::vector<std::string> kDefaultFilters = {"robust", "paper"};
+
 const char* const kDisturbedRow = "%-26s %-6s %4s %6s %5s %6s %5s %5s %5s %6s %6s %6s %6s %6s %6s %6s\n";
 
 // The disturbed suite: per trial the disturbance, the arm's RMSE and the heading deflection
 // (eval/heading_deflection.hpp), then the means and the worst residuals.
-void printDisturbedSuite(const std::vector<sim::BenchTrial>& trials, const ArmTrackingParams& params) {
+void printDisturbedSuite(const std::vector<sim::BenchTrial>& trials, const ArmTrackingParams& params, Progress& progress,
+                         std::size_t trials_before) {
+  progress.clear();  // each row goes where the progress line was
   std::printf("\nfilter '%s': heading deflection (deg) from the error of the second before the onset\n",
               params.filter_name.c_str());
   std::printf(kDisturbedRow, "motion", "speed", "seed", "uT", "at s", "for s", "ramp", "sway", "iron", "elbow", "wrist",
@@ -92,6 +103,7 @@ void printDisturbedSuite(const std::vector<sim::BenchTrial>& trials, const ArmTr
   int temporary = 0;
   std::pair<double, std::string> worst_left_5s{-1.0, ""}, worst_final_stays{-1.0, ""};
   for (const sim::BenchTrial& trial : trials) {
+    progress.update(++trials_before);
     const io::ArmRecording recording = trialRecording(trial, params.geometry);
     const ArmTrack track = trackRecording(recording, params);
     const ArmErrors e = armErrors(track, recording);
@@ -105,6 +117,7 @@ void printDisturbedSuite(const std::vector<sim::BenchTrial>& trials, const ArmTr
     const std::string label = motion + " seed " + std::to_string(trial.motion.seed);
     const double sway_deg = *std::max_element(trial.trunk_sway.amplitude_rad.begin(), trial.trunk_sway.amplitude_rad.end()) *
                             kDegPerRad;
+    progress.clear();
     char numbers[12][16];
     std::snprintf(numbers[0], 16, "%.0f", d.field_G_ut.norm());
     std::snprintf(numbers[1], 16, "%.1f", d.start_s);
@@ -131,6 +144,7 @@ void printDisturbedSuite(const std::vector<sim::BenchTrial>& trials, const ArmTr
       worst_left_5s = std::max(worst_left_5s, {*deflection.left_5s_deg, label});
     }
   }
+  progress.clear();
   const ArmErrors mean = errors.mean();
   const auto meanOf = [](double sum, int n) { return n > 0 ? std::optional<double>(sum / n) : std::nullopt; };
   char elbow[16], wrist[16];
@@ -148,24 +162,28 @@ void printDisturbedSuite(const std::vector<sim::BenchTrial>& trials, const ArmTr
   }
 }
 
-}  // namespace
+struct BenchArmArgs {
+  std::optional<std::string> suite;
+  std::optional<double> seeds;
+  TrackingArgs tracking;
+};
 
-int runBenchArm(const Args& args) {
-  const sim::BenchSuite suite = asUsage([&] { return sim::parseBenchSuite(args.value("--suite").value_or("clean")); });
+int runBenchArm(const BenchArmArgs& args) {
+  const sim::BenchSuite suite = asUsage([&] { return sim::parseBenchSuite(args.suite.value_or("clean")); });
   // The clean suite: every motion × speed × seeds 1..N, 20 s each; N = 2 gives 72 trials, like
   // the paper's 60 samples of everyday and extreme motions. More seeds, more mounting draws.
-  if (suite == sim::BenchSuite::kDisturbed && args.has("--seeds")) {
+  if (suite == sim::BenchSuite::kDisturbed && args.seeds) {
     throw UsageError("--seeds goes with --suite clean or hard-iron (the disturbed suite's trials are fixed)");
   }
-  const double seeds_value = args.number("--seeds", 2.0);
+  const double seeds_value = args.seeds.value_or(2.0);
   if (!(seeds_value >= 1.0 && seeds_value <= 100.0 && seeds_value == std::floor(seeds_value))) {
     throw UsageError("--seeds: expected a whole number in [1, 100]");
   }
   const auto seed_count = static_cast<unsigned>(seeds_value);
   const std::vector<sim::BenchTrial> trials = sim::benchSuite(suite, seed_count);
-  ArmTrackingParams params = trackingParamsFromArgs(args);
-  std::vector<std::string> names = args.values("--filter");
-  if (names.empty()) names = {"robust", "paper"};
+  ArmTrackingParams params = trackingParams(args.tracking);
+  std::vector<std::string> names = args.tracking.filter.names;
+  if (names.empty()) names = kDefaultFilters;
   const char* side = params.geometry.side == ArmSide::kRight ? "right" : "left";
   const char* lever = params.lever_arm_alignment ? "on" : "off";
   if (suite == sim::BenchSuite::kDisturbed) {
@@ -181,18 +199,40 @@ int runBenchArm(const Args& args) {
                 seed_count, trials.front().motion.duration_s, side, params.geometry.upper_arm_length_m,
                 params.geometry.forearm_length_m, lever);
   }
-  for (const auto& name : names) {
-    params.filter_name = name;
+  std::fflush(stdout);  // the header before the progress line when both go to one terminal
+  Progress progress("bench arm: trial", trials.size() * names.size());
+  for (std::size_t f = 0; f < names.size(); ++f) {
+    params.filter_name = names[f];
     if (suite == sim::BenchSuite::kDisturbed) {
-      printDisturbedSuite(trials, params);
+      printDisturbedSuite(trials, params, progress, f * trials.size());
     } else {
-      printRmseSuite(trials, params);
+      printRmseSuite(trials, params, progress, f * trials.size());
     }
   }
   if (suite != sim::BenchSuite::kDisturbed) {
     std::printf("\n%-34s %8.2f %8.2f   (Section IV, against Xsens MVN)\n", "paper's reported RMSE", 4.0, 10.0);
   }
   return 0;
+}
+
+}  // namespace
+
+void addBenchArm(CLI::App& bench, Commands& commands) {
+  auto args = std::make_shared<BenchArmArgs>();
+  CLI::App* command = bench.add_subcommand("arm", "the whole arm tracked over the simulated suites, per filter");
+  command->footer(
+      "Tracks the fixed simulated suite (every motion x speed x seeds 1..N, 20 s each) with each filter\n"
+      "and prints elbow / wrist RMSE (cm), upper-arm and elbow-angle RMSE (deg) per motion, per speed\n"
+      "and overall, beside the paper's 4 / 10 cm. hard-iron is that suite with 3 uT of hard iron the\n"
+      "tracking is not told of. disturbed runs 16 fixed trials (35-37 s), each with one magnetic\n"
+      "disturbance that turns the field's heading at a nearly constant norm (5-40 uT, 0.2-2 s ramps,\n"
+      "1.5-20 s or staying; some with trunk sway and hard iron up to 5 uT) and prints per trial and in\n"
+      "the mean the elbow / wrist RMSE and the heading deflection (deg): its peak during the\n"
+      "disturbance and what is left 1, 2 and 5 s after it has gone (and at the end).");
+  command->add_option("--suite", args->suite, "the suite (default clean)")->type_name("clean|disturbed|hard-iron");
+  addNumber(*command, "--seeds", args->seeds, "N", "clean and hard-iron: seeds 1..N (default 2)");
+  addTrackingOptions(*command, args->tracking, FilterCount::kEach, kDefaultFilters);
+  commands.push_back({command, [args] { return runBenchArm(*args); }});
 }
 
 }  // namespace armtracker::cli

@@ -1,5 +1,7 @@
 // armtracker estimate: one orientation filter over one IMU CSV.
 #include <cstdio>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "armtracker/io/imu_csv.hpp"
@@ -9,29 +11,44 @@
 
 namespace armtracker::cli {
 
-int runEstimate(const std::vector<std::string>& words) {
-  const Args args(words, {"--imu", "--out", "--filter", "--params"}, {});
-  if (args.helpRequested()) {
-    printUsage("estimate", SharedOptions::kFilter);
-    return 0;
-  }
-  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
-  const std::string in = args.required("--imu");
-  const std::string out = args.required("--out");
-  const FilterConfig config = filterConfigFromArgs(args);
-  const std::string name = filterNameFromArgs(args);
+namespace {
 
-  const io::ImuRecording recording = io::readImuCsv(in);
+struct EstimateArgs {
+  std::string in;
+  std::string out;
+  FilterArgs filter;
+};
+
+int runEstimate(const EstimateArgs& args) {
+  const FilterConfig config = filterConfig(args.filter);
+  const std::string name = filterName(args.filter);
+  const io::ImuRecording recording = io::readImuCsv(args.in);
   auto filter = makeFilter(name, config);
   const FilterRun run = runFilter(*filter, recording);
   std::vector<double> t_s;
   t_s.reserve(recording.samples.size());
   for (const auto& s : recording.samples) t_s.push_back(s.t_s);
-  io::writeQuaternionCsv(out, t_s, run.q_world_from_sensor);
-  reportRejections(in.c_str(), filter->rejections());
-  std::fprintf(stderr, "%s: %zu samples through '%s' -> %s\n", in.c_str(), recording.samples.size(), name.c_str(),
-               out.c_str());
+  io::writeQuaternionCsv(args.out, t_s, run.q_world_from_sensor);
+  reportRejections(args.in.c_str(), filter->rejections());
+  std::fprintf(stderr, "%s: %zu samples through '%s' -> %s\n", args.in.c_str(), recording.samples.size(), name.c_str(),
+               args.out.c_str());
   return 0;
+}
+
+}  // namespace
+
+void addEstimate(CLI::App& app, Commands& commands) {
+  auto args = std::make_shared<EstimateArgs>();
+  CLI::App* command = app.add_subcommand("estimate", "run an orientation filter over an IMU CSV, write quaternions");
+  command->footer(
+      "Reads a CSV with columns t, gyr_x..z (rad/s), acc_x..z (m/s^2), mag_x..z (uT); other columns\n"
+      "are ignored and '#' lines skipped. Writes t,q_w,q_x,q_y,q_z: one row per input sample, the\n"
+      "sensor-to-earth (ENU) orientation, initialised from accelerometer + magnetometer, in one causal\n"
+      "pass. Rejected readings are counted on stderr.");
+  command->add_option("--imu", args->in, "the IMU recording")->type_name("IN.csv")->required();
+  command->add_option("--out", args->out, "the quaternions written")->type_name("OUT.csv")->required();
+  addFilterOptions(*command, args->filter, FilterCount::kOne);
+  commands.push_back({command, [args] { return runEstimate(*args); }});
 }
 
 }  // namespace armtracker::cli

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -14,7 +15,7 @@
 #include "armtracker/history/history.hpp"
 #include "armtracker/io/arm_recording.hpp"
 #include "armtracker/tracking/arm_tracking.hpp"
-#include "cli_args.hpp"
+#include "cli_errors.hpp"
 #include "commands.hpp"
 #include "exercise_options.hpp"
 #include "history_options.hpp"
@@ -54,29 +55,27 @@ void printSummary(const exercise::ExerciseSummary& s) {
   }
 }
 
-}  // namespace
+struct ExerciseCommandArgs {
+  std::string name;
+  std::string replay;
+  std::string report_dir;
+  std::optional<std::string> patient_name;
+  TrackingArgs tracking;
+  ExerciseArgs exercise;
+  PatientArgs patient;
+};
 
-int runExercise(const std::vector<std::string>& words) {
-  std::vector<std::string> options = kTrackingOptions;
-  options.insert(options.end(), kExerciseOptions.begin(), kExerciseOptions.end());
-  options.insert(options.end(), kHistoryOptions.begin(), kHistoryOptions.end());
-  options.insert(options.end(), {"--replay", "--report"});
-  const Args args(words, options, {});
-  if (args.helpRequested()) {
-    printUsage("exercise", SharedOptions::kTracking);
-    return 0;
-  }
-  if (args.positional().size() != 1) throw UsageError("exercise needs one exercise name: reach, rom or path");
-  const ArmTrackingParams tracking = trackingParamsFromArgs(args);
-  const exercise::ExerciseConfig config = exerciseConfigFromArgs(args, args.positional()[0], tracking.geometry);
-  const std::string in = args.required("--replay");
-  const std::string report_dir = args.required("--report");
-  const std::optional<std::string> patient = patientFromArgs(args);
-  const exercise_report::ReportInfo report_info = reportInfoFromArgs(args, in);
+int runExercise(const ExerciseCommandArgs& args) {
+  const ArmTrackingParams tracking = trackingParams(args.tracking);
+  const exercise::ExerciseConfig config = exerciseConfig(args.exercise, args.name, tracking.geometry);
+  const std::string& in = args.replay;
+  const std::string& report_dir = args.report_dir;
+  const std::optional<std::string> patient_id = patient(args.patient);
+  const exercise_report::ReportInfo report_info = reportInfo(args.patient.id, args.patient_name, in);
   // Opened (made, migrated, or refused) before any tracking, so that a database that cannot
   // be used stops the run before a report is written that no session row would point to.
   std::optional<history::HistoryDb> db;
-  if (patient) db.emplace(historyFileFromArgs(args));
+  if (patient_id) db.emplace(historyFile(args.patient));
   exercise::ExerciseSession session(config);
 
   const io::ArmRecording recording = io::readArmRecording(in);
@@ -98,22 +97,45 @@ int runExercise(const std::vector<std::string>& words) {
   }
   const exercise::ExerciseSummary summary = session.summary();
   printSummary(summary);
-  try {
-    exercise_report::writeReport(report_dir, session, report_info);
-  } catch (const exercise_report::ReportError& e) {
-    std::fprintf(stderr, "armtracker exercise: %s\n", e.what());
-    return 2;
-  }
+  exercise_report::writeReport(report_dir, session, report_info);
   std::fprintf(stderr, "%s: %zu samples scored -> %s/report.html, report.pdf, summary.json, samples.csv, plot.png\n", in.c_str(),
                session.samples().size(), report_dir.c_str());
   if (db) {
     const std::int64_t id = db->addSession(history::sessionRecord(
-        *patient, history::utcTimestamp(std::chrono::system_clock::now()), summary,
+        *patient_id, history::utcTimestamp(std::chrono::system_clock::now()), summary,
         std::filesystem::absolute(report_dir).string()));
-    std::fprintf(stderr, "session %lld of patient %s recorded in %s\n", static_cast<long long>(id), patient->c_str(),
+    std::fprintf(stderr, "session %lld of patient %s recorded in %s\n", static_cast<long long>(id), patient_id->c_str(),
                  db->file().c_str());
   }
   return 0;
+}
+
+}  // namespace
+
+void addExercise(CLI::App& app, Commands& commands) {
+  auto args = std::make_shared<ExerciseCommandArgs>();
+  CLI::App* command =
+      app.add_subcommand("exercise", "score a recording with a rehabilitation exercise (reach, rom, path) and write a report");
+  command->footer(
+      "Tracks the recording (as track does) and runs one exercise over the samples after the T-pose\n"
+      "window, without a window: reach (seeded targets in the reachable workspace, touched by holding\n"
+      "the wrist inside; reach time and score per target), rom (ISB shoulder flexion/extension,\n"
+      "abduction/adduction and elbow flexion, session maxima beside normal ranges, repetitions of\n"
+      "--movement) or path (trace a path scaled to the reach; deviation RMS/max, laps). Prints the\n"
+      "summary and writes the report: DIR/report.html (one self-contained page: patient, date, side,\n"
+      "exercise, level, results against the normal ranges, score out of its maximum, charts; prints on\n"
+      "A4), DIR/report.pdf (the same on A4 pages), DIR/summary.json, DIR/samples.csv and DIR/plot.png\n"
+      "(the charts). --patient ID also records the session (time, exercise, parameters, summary, the\n"
+      "report's directory) in the history database --db; `armtracker history` lists them. A database\n"
+      "that cannot be used (not SQLite, a newer schema) stops the run before the report, exit status 2.");
+  command->add_option("exercise", args->name, "the exercise")->type_name("reach|rom|path")->required();
+  command->add_option("--replay", args->replay, "the recording scored")->type_name("REC.csv")->required();
+  command->add_option("--report", args->report_dir, "the report's directory")->type_name("DIR")->required();
+  addExerciseOptions(*command, args->exercise);
+  addPatientOptions(*command, args->patient);
+  addPatientNameOption(*command, args->patient_name);
+  addTrackingOptions(*command, args->tracking);
+  commands.push_back({command, [args] { return runExercise(*args); }});
 }
 
 }  // namespace armtracker::cli

@@ -2,6 +2,8 @@
 // the viewer's ImGui panels over it, docked at the right edge.
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,8 +17,9 @@
 #include "armtracker/ui/imgui_layer.hpp"
 #include "armtracker/ui/panels.hpp"
 #include "docked_frame.hpp"
-#include "cli_args.hpp"
+#include "cli_errors.hpp"
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "tracking_options.hpp"
 #include "view_options.hpp"
 
@@ -57,42 +60,43 @@ gfx::Image8 withPanels(const gfx::RenderTarget& view, int width, int height, con
   return frame.readPixels();
 }
 
-}  // namespace
+struct ScreenshotArgs {
+  std::string out;
+  std::optional<std::string> quat;
+  std::optional<double> elbow_deg;
+  std::optional<std::string> replay;
+  std::optional<double> at_s;
+  bool panels = false;
+  TrackingArgs tracking;
+  ViewArgs view;
+};
 
-int runScreenshot(const std::vector<std::string>& words) {
-  std::vector<std::string> value_options = kTrackingOptions;
-  value_options.insert(value_options.end(), kViewValueOptions.begin(), kViewValueOptions.end());
-  value_options.insert(value_options.end(), {"--out", "--quat", "--elbow", "--replay", "--at"});
-  std::vector<std::string> flag_options = kViewFlagOptions;
-  flag_options.push_back("--panels");
-  const Args args(words, value_options, flag_options);
-  if (args.helpRequested()) {
-    printUsage("screenshot", SharedOptions::kTracking);
-    return 0;
+int runScreenshot(const ScreenshotArgs& args) {
+  const ArmTrackingParams params = trackingParams(args.tracking);
+  const ViewOptions options = viewOptions(args.view);
+  const bool from_pose = args.quat || args.elbow_deg;
+  const bool from_replay = args.replay || args.at_s;
+  if (from_pose == from_replay || (from_pose && !args.quat) || (from_replay && !args.replay)) {
+    throw UsageError("give either --quat W,X,Y,Z --elbow DEG or --replay REC.csv --at T");
   }
-  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
-  const std::string out = args.required("--out");
-  const ArmTrackingParams params = trackingParamsFromArgs(args);
-  const ViewOptions options = viewOptionsFromArgs(args);
-  const bool from_pose = args.has("--quat") || args.has("--elbow");
-  const bool from_replay = args.has("--replay") || args.has("--at");
-  if (from_pose == from_replay) throw UsageError("give either --quat W,X,Y,Z --elbow DEG or --replay REC.csv --at T");
 
   view::ArmPoseSample now;
   std::vector<view::ArmPoseSample> history;
   if (from_pose) {
-    now.q_G_from_upperarm = parseQuaternion(args.required("--quat"));
-    now.elbow_rad = args.number("--elbow", 0.0) * kRadPerDeg;
+    now.q_G_from_upperarm = parseQuaternion(*args.quat);
+    now.elbow_rad = args.elbow_deg.value_or(0.0) * kRadPerDeg;
   } else {
-    const std::string replay = args.required("--replay");
-    const double at_s = args.number("--at", 0.0);
+    const std::string& replay = *args.replay;
+    const double at_s = args.at_s.value_or(0.0);
     const io::ArmRecording recording = io::readArmRecording(replay);
     const auto samples = poseSamples(trackRecordingFile(recording, params, replay));
     if (samples.empty() || at_s < samples.front().t_s || at_s > samples.back().t_s) {
       char range[96];
       std::snprintf(range, sizeof range, "%.3f..%.3f s", samples.empty() ? 0.0 : samples.front().t_s,
                     samples.empty() ? 0.0 : samples.back().t_s);
-      throw UsageError("--at " + args.required("--at") + ": outside the recording's time range " + range);
+      char at[32];
+      std::snprintf(at, sizeof at, "%g", at_s);
+      throw UsageError(std::string("--at ") + at + ": outside the recording's time range " + range);
     }
     std::size_t i = 0;
     while (i + 1 < samples.size() && samples[i + 1].t_s <= at_s) ++i;
@@ -104,16 +108,37 @@ int runScreenshot(const std::vector<std::string>& words) {
   gfx::Renderer renderer;
   const view::ArmView arm_view(options.model_file, params.geometry, options.rig);
   // With the panels the view is narrower, beside them, as in the viewer.
-  const bool panels = args.has("--panels");
+  const bool panels = args.panels;
   const DockedLayout docked = dockedLayout(panels, ui::PanelLayout{}, options.width, options.width, options.height);
   gfx::RenderTarget target(docked.view_width_px, options.height, 4);
   const auto camera = cameraFor(arm_view, options.camera, params.geometry.side == ArmSide::kRight);
   renderer.draw(arm_view.scene(now, history, camera, options.scene), target);
   renderer.resolve(target);
-  gfx::writePng(out, panels ? withPanels(target, options.width, options.height, params) : target.readPixels());
+  gfx::writePng(args.out, panels ? withPanels(target, options.width, options.height, params) : target.readPixels());
   std::fprintf(stderr, "screenshot %dx%d (%s; %s) -> %s\n", options.width, options.height, context.platform().c_str(),
-               context.renderer().c_str(), out.c_str());
+               context.renderer().c_str(), args.out.c_str());
   return 0;
+}
+
+}  // namespace
+
+void addScreenshot(CLI::App& app, Commands& commands) {
+  auto args = std::make_shared<ScreenshotArgs>();
+  CLI::App* command =
+      app.add_subcommand("screenshot", "render one frame headless (EGL) to a PNG: a given pose, or a recording at time T");
+  command->footer(
+      "Give either --quat and --elbow, or --replay and --at; --replay tracks the recording and draws its\n"
+      "state at T seconds with the last 4 s of elbow and wrist paths.");
+  command->add_option("--out", args->out, "the frame written")->type_name("FILE.png")->required();
+  command->add_option("--quat", args->quat, "q_u, the upper arm's orientation in the paper's frame G (identity = the T-pose)")
+      ->type_name("W,X,Y,Z");
+  addNumber(*command, "--elbow", args->elbow_deg, "DEG", "with --quat: the elbow's flexion (default 0)");
+  command->add_option("--replay", args->replay, "the recording drawn")->type_name("REC.csv");
+  addNumber(*command, "--at", args->at_s, "T", "with --replay: the time drawn, s (default 0)");
+  command->add_flag("--panels", args->panels, "draw the viewer's ImGui panels over the frame, docked at the right");
+  addViewOptions(*command, args->view);
+  addTrackingOptions(*command, args->tracking);
+  commands.push_back({command, [args] { return runScreenshot(*args); }});
 }
 
 }  // namespace armtracker::cli

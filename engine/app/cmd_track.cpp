@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <thread>
+#include <memory>
+#include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "armtracker/io/arm_recording.hpp"
@@ -14,22 +16,32 @@
 #include "armtracker/pipeline/pipeline.hpp"
 #include "armtracker/tracking/arm_tracking.hpp"
 #include "arm_error_table.hpp"
-#include "cli_args.hpp"
+#include "cli_errors.hpp"
 #include "commands.hpp"
 #include "device_options.hpp"
-#include "filter_options.hpp"
+#include "option_checks.hpp"
 #include "tracking_options.hpp"
 
 namespace armtracker::cli {
 
 namespace {
 
+struct TrackArgs {
+  std::optional<std::string> in;
+  std::optional<std::string> device;
+  std::string out;
+  std::optional<double> seconds;
+  std::vector<std::string> yaw_resets_s;
+  TrackingArgs tracking;
+  DeviceArgs device_options;
+};
+
 // track --device: the live pipeline (the same LiveArmTracker as the viewer) for `seconds` of
 // wall time; every state past the T-pose window goes to the CSV, the link statistics to stderr.
-int trackDevice(const Args& args, const ArmTrackingParams& tracking) {
-  const std::string device = args.required("--device");
-  const std::string out = args.required("--out");
-  const double seconds = args.number("--seconds", 10.0);
+int trackDevice(const TrackArgs& args, const ArmTrackingParams& tracking) {
+  const std::string& device = *args.device;
+  const std::string& out = args.out;
+  const double seconds = args.seconds.value_or(10.0);
   if (!(seconds > 0.0 && seconds <= 86400.0)) throw UsageError("--seconds: expected (0, 86400]");
   pipeline::PipelineParams params;
   params.tracking = tracking;
@@ -42,7 +54,7 @@ int trackDevice(const Args& args, const ArmTrackingParams& tracking) {
     track.elbow_G_m.push_back(s.elbow_G_m);
     track.wrist_G_m.push_back(s.wrist_G_m);
   };
-  pipeline::DeviceSourceParams source = deviceSourceFromArgs(args, device);
+  pipeline::DeviceSourceParams source = deviceSource(args.device_options, device);
   source.require_at_open = true;
   pipeline::Pipeline live(params, [&source] { return std::make_unique<pipeline::DeviceSource>(source); });
   live.start();
@@ -105,59 +117,42 @@ int trackDevice(const Args& args, const ArmTrackingParams& tracking) {
   return 0;
 }
 
-}  // namespace
-
-int runTrack(const std::vector<std::string>& words) {
-  std::vector<std::string> options = kTrackingOptions;
-  options.insert(options.end(), {"--in", "--out", "--device", "--seconds", kYawResetOption});
-  options.insert(options.end(), kDeviceOptions.begin(), kDeviceOptions.end());
-  const Args args(words, options, {});
-  if (args.helpRequested()) {
-    printUsage("track", SharedOptions::kTracking);
-    std::printf("with --in:\n%sdevice options (with --device):\n%s", kYawResetHelp, kDeviceOptionsHelp);
-    return 0;
-  }
-  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
-  const ArmTrackingParams params = trackingParamsFromArgs(args);
-  if (args.has("--device")) {
-    if (args.has("--in")) throw UsageError("--in and --device: give one input");
-    if (args.has(kYawResetOption)) throw UsageError(kYawResetOption + " goes with --in (a recording's time)");
+int runTrack(const TrackArgs& args) {
+  const ArmTrackingParams params = trackingParams(args.tracking);
+  if (args.device) {
+    if (args.in) throw UsageError("--in and --device: give one input");
+    if (!args.yaw_resets_s.empty()) throw UsageError("--yaw-reset-at goes with --in (a recording's time)");
     return trackDevice(args, params);
   }
-  for (const std::string& option : kDeviceOptions) {
-    if (args.has(option)) throw UsageError(option + " goes with --device");
-  }
-  if (args.has("--seconds")) throw UsageError("--seconds goes with --device");
-  const std::string in = args.required("--in");
-  const std::string out = args.required("--out");
+  if (const auto option = args.device_options.firstGiven()) throw UsageError(*option + " goes with --device");
+  if (args.seconds) throw UsageError("--seconds goes with --device");
+  if (!args.in) throw UsageError("give --in REC.csv or --device PATH");
+  const std::string& in = *args.in;
   io::ArmRecording recording = io::readArmRecording(in);
   if (recording.elbow_rad.empty() && recording.pot_raw.empty()) {
     throw UsageError(in + ": no elbow_deg or pot_raw column, so no elbow angle to track");
   }
-  addYawResetsFromArgs(args, recording, in);
+  addYawResets(args.yaw_resets_s, recording, in);
   const ArmTrack track = trackRecordingFile(recording, params, in);
-  io::writeArmTrackCsv(out, track);
-  std::fprintf(stderr, "%s: %zu samples tracked -> %s\n%s: %s\n", in.c_str(), recording.samples.size(), out.c_str(),
+  io::writeArmTrackCsv(args.out, track);
+  std::fprintf(stderr, "%s: %zu samples tracked -> %s\n%s: %s\n", in.c_str(), recording.samples.size(), args.out.c_str(),
                in.c_str(), leverArmSummary(track).c_str());
   if (const std::string resets = yawResetSummary(track); !resets.empty()) std::fprintf(stderr, "%s: %s\n", in.c_str(), resets.c_str());
   return 0;
 }
 
-int runEvaluate(const std::vector<std::string>& words) {
-  std::vector<std::string> options = kTrackingOptions;
-  options.push_back(kYawResetOption);
-  const Args args(words, options, {});
-  if (args.helpRequested()) {
-    printUsage("evaluate", SharedOptions::kTracking);
-    std::printf("%s", kYawResetHelp);
-    return 0;
-  }
-  if (args.positional().size() != 1) throw UsageError("evaluate needs one recording");
-  const ArmTrackingParams params = trackingParamsFromArgs(args);
-  const std::string in = args.positional()[0];
+struct EvaluateArgs {
+  std::string in;
+  std::vector<std::string> yaw_resets_s;
+  TrackingArgs tracking;
+};
+
+int runEvaluate(const EvaluateArgs& args) {
+  const ArmTrackingParams params = trackingParams(args.tracking);
+  const std::string& in = args.in;
   io::ArmRecording recording = io::readArmRecording(in);
   if (recording.truth.empty()) throw UsageError(in + ": no truth columns (true_q_w.., true_elbow_x.., ...)");
-  addYawResetsFromArgs(args, recording, in);
+  addYawResets(args.yaw_resets_s, recording, in);
   const ArmTrack track = trackRecordingFile(recording, params, in);
   const ArmErrors e = armErrors(track, recording);
   std::printf("%s\n", leverArmSummary(track).c_str());
@@ -165,6 +160,50 @@ int runEvaluate(const std::vector<std::string>& words) {
   printArmErrors(in.c_str(), e);
   std::printf("%-34s %8.2f %8.2f\n", "paper (Xsens MVN, Section IV)", 4.0, 10.0);
   return 0;
+}
+
+}  // namespace
+
+void addTrack(CLI::App& app, Commands& commands) {
+  auto args = std::make_shared<TrackArgs>();
+  CLI::App* command = app.add_subcommand("track", "track the whole arm (filter + elbow angle + eqs. 5-8) over a recording");
+  command->footer(
+      "Writes t,q_w,q_x,q_y,q_z,elbow_deg,elbow_x,elbow_y,elbow_z,wrist_x,wrist_y,wrist_z: metres,\n"
+      "shoulder at the origin, in the paper's frame G (--init tpose: the arm's frame in the initial\n"
+      "still T-pose; its first 2.5 s calibrate the IMU's tilt on the arm, and with --lever-arm on the\n"
+      "accelerometer's lever arm over the whole recording its turn about the vertical, as far as the\n"
+      "motion shows it) or ENU (--init accmag). The elbow angle is elbow_deg when the recording has\n"
+      "it, else pot_raw with the potentiometer calibration. The recording's yaw resets ('# yaw_reset\n"
+      "t_s=T' lines, as the viewer records its Yaw reset) and each --yaw-reset-at T turn G about the\n"
+      "vertical from that sample on, so the upper arm's heading there is the T-pose's (0).\n"
+      "With --device it tracks live from a serial port (the tracker's dongle, or virtual-device)\n"
+      "without a window, writes the samples after the T-pose window, and prints the link statistics\n"
+      "(rate, lost frames, CRC failures, resyncs, reconnects, latency) on stderr, every 5 s and at the\n"
+      "end. --protocol um7 reads a UM7 connected directly (no elbow angle): at every open it reads the\n"
+      "UM7's firmware revision and baud and sets its broadcast rates (each request acknowledged, resent\n"
+      "up to 5 times), then takes samples from whatever form the UM7 sends its sensor registers in;\n"
+      "the setup's result and the UM7's health are logged.");
+  command->add_option("--in", args->in, "the recording tracked")->type_name("REC.csv");
+  command->add_option("--device", args->device, "instead of --in: a tracker live on this serial port")->type_name("PATH");
+  command->add_option("--out", args->out, "the tracked arm written")->type_name("ARM.csv")->required();
+  addTrackingOptions(*command, args->tracking);
+  addYawResetOption(*command, args->yaw_resets_s);
+  const std::string device_group = "Device options (with --device)";
+  addNumber(*command, "--seconds", args->seconds, "S", "how long to track (default 10)")->group(device_group);
+  addDeviceOptions(*command, args->device_options, device_group);
+  commands.push_back({command, [args] { return runTrack(*args); }});
+
+  auto evaluate_args = std::make_shared<EvaluateArgs>();
+  CLI::App* evaluate = app.add_subcommand("evaluate", "track a recording that has truth and print the arm's errors");
+  evaluate->footer(
+      "Prints elbow and wrist position RMSE (cm), upper-arm orientation RMSE (deg) and elbow angle\n"
+      "RMSE (deg) against the recording's truth, beside the paper's 4 cm / 10 cm.");
+  evaluate->add_option("recording", evaluate_args->in, "a recording with truth (simulate writes one)")
+      ->type_name("REC.csv")
+      ->required();
+  addTrackingOptions(*evaluate, evaluate_args->tracking);
+  addYawResetOption(*evaluate, evaluate_args->yaw_resets_s);
+  commands.push_back({evaluate, [evaluate_args] { return runEvaluate(*evaluate_args); }});
 }
 
 }  // namespace armtracker::cli

@@ -1,39 +1,32 @@
 #pragma once
-// The subcommands of `armtracker`. Each takes the words after its name and returns the
-// process exit status: 0 success, 1 a runtime failure, 2 bad input (usage, or a file that
-// cannot be used). Each prints its own usage for --help.
-#include <string>
+// The subcommands of `armtracker`. Each registers itself on the CLI11 app with its options, so
+// that its --help is made from them, and adds what runs it once they are parsed. A run returns
+// the exit status (0 success, 1 a runtime failure) or throws; main() reports every error in one
+// place (docs/conventions.md, "Errors"): 2 for usage and bad input, 1 for anything else.
+#include <functional>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 namespace armtracker::cli {
 
 struct Command {
-  const char* name;
-  const char* summary;
-  const char* usage;  // full --help text
-  int (*run)(const std::vector<std::string>& words);
+  const CLI::App* app;  // the subcommand: parsed() when the command line chose it
+  std::function<int()> run;
 };
+using Commands = std::vector<Command>;
 
-const std::vector<Command>& commands();
-// The --help text of a subcommand, with the filter options that several share appended.
-// Which shared options a command's help lists after its usage.
-enum class SharedOptions { kNone, kFilter, kTracking };
-void printUsage(const char* name, SharedOptions shared);
-
-int runEstimate(const std::vector<std::string>& words);
-int runBench(const std::vector<std::string>& words);
-int runSimulate(const std::vector<std::string>& words);
-int runTrack(const std::vector<std::string>& words);
-int runEvaluate(const std::vector<std::string>& words);
-int runView(const std::vector<std::string>& words);
-int runScreenshot(const std::vector<std::string>& words);
-int runMakeModel(const std::vector<std::string>& words);
-int runVirtualDevice(const std::vector<std::string>& words);
-int runExport(const std::vector<std::string>& words);
-int runExercise(const std::vector<std::string>& words);
-int runHistory(const std::vector<std::string>& words);
-
-class Args;
-int runBenchArm(const Args& args);
+void addView(CLI::App& app, Commands& commands);
+void addScreenshot(CLI::App& app, Commands& commands);
+void addTrack(CLI::App& app, Commands& commands);  // and evaluate
+void addVirtualDevice(CLI::App& app, Commands& commands);
+void addSimulate(CLI::App& app, Commands& commands);
+void addBench(CLI::App& app, Commands& commands);  // bench broad; bench arm through addBenchArm
+void addBenchArm(CLI::App& bench, Commands& commands);
+void addEstimate(CLI::App& app, Commands& commands);
+void addExport(CLI::App& app, Commands& commands);
+void addExercise(CLI::App& app, Commands& commands);
+void addHistory(CLI::App& app, Commands& commands);
+void addMakeModel(CLI::App& app, Commands& commands);
 
 }  // namespace armtracker::cli

@@ -1,19 +1,29 @@
 #pragma once
-// The filter options every tracking subcommand shares: --filter NAME, --params FILE,
-// --init accmag|tpose.
+// The filter options every command that runs a filter takes: --filter NAME and --params FILE.
+#include <optional>
 #include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "armtracker/filter/filter_factory.hpp"
-#include "cli_args.hpp"
 
 namespace armtracker::cli {
 
-inline const char* const kFilterOptionsHelp =
-    "  --filter NAME      robust (default), paper or madgwick\n"
-    "  --params FILE      filter parameters, 'section.field = value' lines (docs/filters-and-results.md)\n";
+struct FilterArgs {
+  std::vector<std::string> names;  // each checked against filterNames() while parsing
+  std::optional<std::string> params_file;
+};
 
+// kOne: --filter NAME once (default robust); kEach: --filter NAME, repeatable, the filters a
+// benchmark compares (`each_default` when none is given).
+enum class FilterCount { kOne, kEach };
+void addFilterOptions(CLI::App& command, FilterArgs& args, FilterCount count,
+                      const std::vector<std::string>& each_default = {});
+
+// The one filter's name (kOne).
+std::string filterName(const FilterArgs& args);
 // The config with --params applied (throws UsageError for a file that cannot be used).
-FilterConfig filterConfigFromArgs(const Args& args);
-std::string filterNameFromArgs(const Args& args);
+FilterConfig filterConfig(const FilterArgs& args);
 
 }  // namespace armtracker::cli

@@ -1,20 +1,24 @@
 #pragma once
-// The history options that `exercise` and `history` share: --patient ID and --db FILE
+// The history options that `exercise`, `history` and `view` share: --patient ID and --db FILE
 // (default history::defaultHistoryPath()).
 #include <filesystem>
 #include <optional>
 #include <string>
-#include <vector>
+
+#include <CLI/CLI.hpp>
 
 namespace armtracker::cli {
 
-class Args;
+struct PatientArgs {
+  std::optional<std::string> id;
+  std::optional<std::string> db;
+};
 
-extern const std::vector<std::string> kHistoryOptions;
+void addPatientOptions(CLI::App& command, PatientArgs& args);
 
 // --patient, validated (UsageError naming the ID and what was expected); empty when absent,
 // and then --db is refused, having nothing to record.
-std::optional<std::string> patientFromArgs(const Args& args);
-std::filesystem::path historyFileFromArgs(const Args& args);
+std::optional<std::string> patient(const PatientArgs& args);
+std::filesystem::path historyFile(const PatientArgs& args);
 
 }  // namespace armtracker::cli

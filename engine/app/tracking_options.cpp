@@ -6,38 +6,75 @@
 #include <stdexcept>
 
 #include "armtracker/conventions.hpp"
-#include "cli_args.hpp"
-#include "filter_options.hpp"
+#include "armtracker/tracking/track_progress.hpp"
+#include "cli_errors.hpp"
+#include "option_checks.hpp"
+#include "progress.hpp"
 
 namespace armtracker::cli {
 
-const std::vector<std::string> kTrackingOptions = {"--upper-arm", "--forearm", "--side", "--init", "--lever-arm", "--filter", "--params"};
+namespace {
 
-ArmTrackingParams trackingParamsFromArgs(const Args& args) {
-  ArmTrackingParams p;
-  p.geometry.upper_arm_length_m = args.number("--upper-arm", p.geometry.upper_arm_length_m);
-  p.geometry.forearm_length_m = args.number("--forearm", p.geometry.forearm_length_m);
-  const std::string side = args.value("--side").value_or("right");
-  if (side != "right" && side != "left") throw UsageError("--side: '" + side + "', expected right or left");
-  p.geometry.side = side == "right" ? ArmSide::kRight : ArmSide::kLeft;
-  const std::string init = args.value("--init").value_or("tpose");
-  if (init != "tpose" && init != "accmag") throw UsageError("--init: '" + init + "', expected tpose or accmag");
-  p.init = init == "tpose" ? InitMode::kTPose : InitMode::kAccMag;
-  const std::string lever = args.value("--lever-arm").value_or("on");
-  if (lever != "on" && lever != "off") throw UsageError("--lever-arm: '" + lever + "', expected on or off");
-  p.lever_arm_alignment = lever == "on";
-  p.filter_name = filterNameFromArgs(args);
-  p.filters = filterConfigFromArgs(args);
-  try {
+const std::string kYawResetOption = "--yaw-reset-at";
+
+}  // namespace
+
+void addGeometryOptions(CLI::App& command, ArmGeometry& geometry) {
+  addNumber(command, "--upper-arm", geometry.upper_arm_length_m, "M", "l_u, shoulder to elbow, m")->capture_default_str();
+  addNumber(command, "--forearm", geometry.forearm_length_m, "M", "l_f, elbow to wrist, m")->capture_default_str();
+}
+
+void addTrackingOptions(CLI::App& command, TrackingArgs& args, FilterCount filters,
+                        const std::vector<std::string>& each_filter_default) {
+  addGeometryOptions(command, args.params.geometry);
+  command.add_option("--side", args.side, "the arm that carries the IMU")
+      ->type_name("right|left")
+      ->check(oneOf({"right", "left"}))
+      ->capture_default_str();
+  command
+      .add_option("--init", args.init,
+                  "frame G from the still T-pose at the start, or ENU from the first accelerometer +\n"
+                  "magnetometer sample")
+      ->type_name("tpose|accmag")
+      ->check(oneOf({"tpose", "accmag"}))
+      ->capture_default_str();
+  command
+      .add_option("--lever-arm", args.lever_arm,
+                  "turn G about the vertical by the accelerometer's lever-arm fit over the recording\n"
+                  "(recordings only, live runs are causal; off: the T-pose's tilt alignment alone)")
+      ->type_name("on|off")
+      ->check(oneOf({"on", "off"}))
+      ->capture_default_str();
+  addFilterOptions(command, args.filter, filters, each_filter_default);
+}
+
+ArmTrackingParams trackingParams(const TrackingArgs& args) {
+  ArmTrackingParams p = args.params;
+  p.geometry.side = args.side == "right" ? ArmSide::kRight : ArmSide::kLeft;
+  p.init = args.init == "tpose" ? InitMode::kTPose : InitMode::kAccMag;
+  p.lever_arm_alignment = args.lever_arm == "on";
+  p.filter_name = filterName(args.filter);
+  p.filters = filterConfig(args.filter);
+  asUsage([&] {
     p.validate();
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
+    return 0;
+  });
   return p;
 }
 
-void addYawResetsFromArgs(const Args& args, io::ArmRecording& recording, const std::string& path) {
-  for (const std::string& text : args.values(kYawResetOption)) {
+void addYawResetOption(CLI::App& command, std::vector<std::string>& times_s) {
+  command
+      .add_option(kYawResetOption, times_s,
+                  "a yaw reset at T s on the recording's clock (its t column), repeatable: the arm is in\n"
+                  "the T-pose there, so G is turned about the vertical to give the upper arm heading 0\n"
+                  "from that sample on, tilt and calibration kept; added to the resets the recording\n"
+                  "holds ('# yaw_reset t_s=T' lines, as the viewer records them)")
+      ->type_name("T")
+      ->allow_extra_args(false);
+}
+
+void addYawResets(const std::vector<std::string>& times_s, io::ArmRecording& recording, const std::string& path) {
+  for (const std::string& text : times_s) {
     double t_s = 0.0;
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), t_s);
     const bool number = error == std::errc{} && end == text.data() + text.size() && std::isfinite(t_s);
@@ -83,7 +120,8 @@ std::string yawResetSummary(const ArmTrack& track) {
 
 ArmTrack trackRecordingFile(const io::ArmRecording& recording, const ArmTrackingParams& params, const std::string& path) {
   try {
-    return trackRecording(recording, params);
+    Progress progress(path + ": tracking sample", recording.samples.size());
+    return trackRecording(recording, params, [&progress](std::size_t samples_done) { progress.update(samples_done); });
   } catch (const NoTPoseError& e) {
     throw InputError(path + ": " + e.what());
   }

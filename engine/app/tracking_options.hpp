@@ -1,49 +1,46 @@
 #pragma once
-// The whole-arm tracking options that track, evaluate, export, view, screenshot and the live
-// commands share: --upper-arm, --forearm, --side, --init, --lever-arm, --filter, --params;
-// and the line that says what the lever-arm alignment did.
+// The whole-arm tracking options that track, evaluate, export, view, screenshot, exercise and
+// bench arm share: --upper-arm, --forearm, --side, --init, --lever-arm, --filter, --params;
+// --yaw-reset-at for those that track a recording; and the lines that say what the lever-arm
+// alignment and the yaw resets did.
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "armtracker/tracking/arm_tracking.hpp"
+#include "filter_options.hpp"
 
 namespace armtracker::cli {
 
-class Args;
+struct TrackingArgs {
+  ArmTrackingParams params;  // --upper-arm and --forearm write its geometry
+  std::string side = "right";
+  std::string init = "tpose";
+  std::string lever_arm = "on";
+  FilterArgs filter;
+};
 
-extern const std::vector<std::string> kTrackingOptions;
+// --upper-arm M and --forearm M: l_u and l_f (simulate takes them alone).
+void addGeometryOptions(CLI::App& command, ArmGeometry& geometry);
 
-// Their help, printed (with the filter options' kFilterOptionsHelp after it) by every command
-// that takes them, where the usage line says "[track's options]".
-inline const char* const kTrackingOptionsHelp =
-    "track's options:\n"
-    "  --upper-arm M      l_u, shoulder to elbow, m (default 0.30)\n"
-    "  --forearm M        l_f, elbow to wrist, m (default 0.25)\n"
-    "  --side right|left  the arm that carries the IMU (default right)\n"
-    "  --init tpose|accmag  frame G from the still T-pose at the start (default), or ENU from the\n"
-    "                     first accelerometer + magnetometer sample\n"
-    "  --lever-arm on|off turn G about the vertical by the accelerometer's lever-arm fit over the\n"
-    "                     recording (default on; recordings only, live runs are causal)\n";
-
-// Throws UsageError naming the option and the expected values.
-ArmTrackingParams trackingParamsFromArgs(const Args& args);
+// The geometry's options, --side, --init, --lever-arm and the filter's options.
+void addTrackingOptions(CLI::App& command, TrackingArgs& args, FilterCount filters = FilterCount::kOne,
+                        const std::vector<std::string>& each_filter_default = {});
+// The params the options give, validated (UsageError naming the field and the range).
+ArmTrackingParams trackingParams(const TrackingArgs& args);
 
 // --yaw-reset-at T, repeatable: the commands that track a recording (track --in, evaluate,
-// export) take it; each prints kYawResetHelp after its usage.
-inline const std::string kYawResetOption = "--yaw-reset-at";
-inline const char* const kYawResetHelp =
-    "  --yaw-reset-at T   a yaw reset at T s on the recording's clock (its t column), repeatable: the\n"
-    "                     arm is in the T-pose there, so G is turned about the vertical to give the upper\n"
-    "                     arm heading 0 from that sample on, tilt and calibration kept; added to the\n"
-    "                     resets the recording holds ('# yaw_reset t_s=T' lines, as the viewer records them)\n";
+// export) take it. The times stay words until the recording is read, as their range is its own.
+void addYawResetOption(CLI::App& command, std::vector<std::string>& times_s);
 // Adds each --yaw-reset-at to recording.yaw_reset_t_s. Throws UsageError naming the option, the
 // value and the recording (`path`) when T is not a number within its first to last sample time.
-void addYawResetsFromArgs(const Args& args, io::ArmRecording& recording, const std::string& path);
+void addYawResets(const std::vector<std::string>& times_s, io::ArmRecording& recording, const std::string& path);
 
-// trackRecording on the recording read from `path`; a recording with no still T-pose
-// (NoTPoseError) becomes an InputError (exit status 2, no usage: the command line was right)
-// that names the file and the reason, so it is refused rather than tracked in a G that is no
-// T-pose.
+// trackRecording on the recording read from `path`, with its progress on a terminal
+// (progress.hpp); a recording with no still T-pose (NoTPoseError) becomes an InputError (exit
+// status 2, no pointer to the options: the command line was right) that names the file and the
+// reason, so it is refused rather than tracked in a G that is no T-pose.
 ArmTrack trackRecordingFile(const io::ArmRecording& recording, const ArmTrackingParams& params, const std::string& path);
 
 // What the lever-arm fit did, in one line: the turn applied about the vertical, or why not

@@ -3,16 +3,27 @@
 #include <cstdio>
 
 #include "armtracker/io/text_file.hpp"
-#include "cli_args.hpp"
+#include "cli_errors.hpp"
+#include "option_checks.hpp"
 
 namespace armtracker::cli {
 
-const std::vector<std::string> kViewValueOptions = {"--size", "--model", "--camera", "--rig"};
-const std::vector<std::string> kViewFlagOptions = {"--no-trails", "--no-gizmo"};
+void addViewOptions(CLI::App& command, ViewArgs& args) {
+  command.add_option("--size", args.size, "the image, each side 16..8192 (default 1280x720)")->type_name("WxH");
+  command.add_option("--model", args.model_file, "the human drawn (default assets/models/human.glb, or $ARMTRACKER_MODEL)")
+      ->type_name("FILE.glb|.gltf");
+  command.add_option("--rig", args.rig_file, "the model's bones for the tracked arm, 'upper_arm = NAME' lines")->type_name("FILE");
+  command.add_option("--camera", args.camera, "the camera preset")
+      ->type_name("front|side|top|three-quarter")
+      ->check(oneOf({"front", "side", "top", "three-quarter"}))
+      ->capture_default_str();
+  command.add_flag("--no-trails", args.no_trails, "no elbow and wrist trails");
+  command.add_flag("--no-gizmo", args.no_gizmo, "no sensor axes");
+}
 
-ViewOptions viewOptionsFromArgs(const Args& args) {
+ViewOptions viewOptions(const ViewArgs& args) {
   ViewOptions o;
-  if (const auto size = args.value("--size")) {
+  if (const auto& size = args.size) {
     int w = 0, h = 0;
     char tail = 0;
     if (std::sscanf(size->c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 16 || h < 16 || w > 8192 || h > 8192) {
@@ -21,14 +32,11 @@ ViewOptions viewOptionsFromArgs(const Args& args) {
     o.width = w;
     o.height = h;
   }
-  o.model_file = args.value("--model").value_or(view::defaultModelPath().string());
-  o.camera = args.value("--camera").value_or("three-quarter");
-  if (o.camera != "front" && o.camera != "side" && o.camera != "top" && o.camera != "three-quarter") {
-    throw UsageError("--camera: '" + o.camera + "', expected front, side, top or three-quarter");
-  }
-  if (const auto rig = args.value("--rig")) o.rig = assets::parseRigOverrides(io::readTextFile(*rig), *rig);
-  o.scene.trails = !args.has("--no-trails");
-  o.scene.sensor_gizmo = !args.has("--no-gizmo");
+  o.model_file = args.model_file.value_or(view::defaultModelPath().string());
+  o.camera = args.camera;
+  if (const auto& rig = args.rig_file) o.rig = assets::parseRigOverrides(io::readTextFile(*rig), *rig);
+  o.scene.trails = !args.no_trails;
+  o.scene.sensor_gizmo = !args.no_gizmo;
   return o;
 }
 

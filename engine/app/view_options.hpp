@@ -1,7 +1,10 @@
 #pragma once
 // Options that the viewer and screenshots share: image size, model, camera preset, overlays.
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "armtracker/gfx/camera.hpp"
 #include "armtracker/tracking/arm_tracking.hpp"
@@ -9,10 +12,17 @@
 
 namespace armtracker::cli {
 
-class Args;
+struct ViewArgs {
+  std::optional<std::string> size;  // WIDTHxHEIGHT
+  std::optional<std::string> model_file;
+  std::string camera = "three-quarter";
+  std::optional<std::string> rig_file;
+  bool no_trails = false;
+  bool no_gizmo = false;
+};
 
-extern const std::vector<std::string> kViewValueOptions;  // --size --model --camera --rig
-extern const std::vector<std::string> kViewFlagOptions;   // --no-trails --no-gizmo
+// --size, --model, --camera, --rig, --no-trails, --no-gizmo.
+void addViewOptions(CLI::App& command, ViewArgs& args);
 
 struct ViewOptions {
   int width = 1280;
@@ -24,7 +34,7 @@ struct ViewOptions {
 };
 
 // Throws UsageError naming the option, the value and what was expected.
-ViewOptions viewOptionsFromArgs(const Args& args);
+ViewOptions viewOptions(const ViewArgs& args);
 // The camera for the options' preset around the view's figure.
 gfx::OrbitCamera cameraFor(const view::ArmView& view, const std::string& preset, bool right_arm);
 // The tracker's states as the scene takes them.

@@ -107,13 +107,22 @@ TEST_CASE("cli: a bad CSV stops with exit status 2 and names the file, line and 
   CHECK(missing.output.find("nope.csv") != std::string::npos);
 }
 
-TEST_CASE("cli: usage mistakes exit 2 with the reason and the usage") {
+TEST_CASE("cli: usage mistakes exit 2 with the reason, naming the option, and where the options are listed") {
   TempDir dir;
   const fs::path in = dir.write("in.csv", std::string(kHeader) + staticRows(5));
   const Result no_out = run("estimate --imu " + in.string());
   CHECK(no_out.status == 2);
-  CHECK(no_out.output.find("missing required option --out") != std::string::npos);
-  CHECK(no_out.output.find("usage: armtracker estimate") != std::string::npos);
+  CHECK(no_out.output.find("armtracker estimate: --out is required") != std::string::npos);
+  CHECK(no_out.output.find("'armtracker estimate --help' lists its options") != std::string::npos);
+  const Result no_value = run("estimate --imu " + in.string() + " --out");
+  CHECK(no_value.status == 2);
+  CHECK(no_value.output.find("--out") != std::string::npos);
+  const Result stray = run("estimate --imu " + in.string() + " --out x.csv --frobnicate 3");
+  CHECK(stray.status == 2);
+  CHECK(stray.output.find("--frobnicate") != std::string::npos);
+  const Result not_number = run("track --in x.csv --out y.csv --upper-arm long");
+  CHECK(not_number.status == 2);
+  CHECK(not_number.output.find("--upper-arm: 'long' is not a number") != std::string::npos);
   const Result bad_filter = run("estimate --imu " + in.string() + " --out x.csv --filter kalman9000");
   CHECK(bad_filter.status == 2);
   CHECK(bad_filter.output.find("kalman9000") != std::string::npos);
@@ -270,7 +279,7 @@ TEST_CASE("cli: a recording with no still T-pose is refused with exit status 2, 
     CHECK(r.status == 2);
     CHECK(r.output.find(expected) != std::string::npos);
     CHECK(r.output.find("below horizontal") != std::string::npos);
-    CHECK(r.output.find("usage:") == std::string::npos);  // the file is wrong, not the command line
+    CHECK(r.output.find("--help") == std::string::npos);  // the file is wrong, not the command line
   }
   CHECK_FALSE(fs::exists(dir / "arm.csv"));
   // accmag needs no T-pose: the same recording tracks in ENU.

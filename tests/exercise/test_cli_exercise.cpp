@@ -71,7 +71,7 @@ TEST_CASE("cli exercise: bad input gives a clear message and exit 2") {
       {"exercise reach --movement elbow_flexion --replay " + rec + report, "--movement goes with the rom exercise"},
       {"exercise rom --movement knee --replay " + rec + report, "movement 'knee' is unknown"},
       {"exercise rom --replay " + rec, "--report"},
-      {"exercise --replay " + rec + report, "exercise needs one exercise name"},
+      {"exercise --replay " + rec + report, "exercise is required"},
       {"exercise rom --replay " + dir.write("bad.csv", "t,gyr_x\n0,abc\n").string() + report, "bad.csv"},
       {"exercise rom --patient ' ' --replay " + rec + report, "--patient: patient ID ' ': expected 1 to 64 of A-Z a-z 0-9 . _ -"},
       {"exercise rom --patient-name '' --replay " + rec + report, "--patient-name: expected a non-blank value, got ''"},
@@ -86,6 +86,10 @@ TEST_CASE("cli exercise: bad input gives a clear message and exit 2") {
   CHECK_FALSE(std::filesystem::exists(dir / "out"));
   const auto help = run("exercise --help");
   CHECK(help.status == 0);
-  CHECK(contains(help.output, "usage: armtracker exercise reach|rom|path"));
-  CHECK(contains(help.output, "[--patient ID [--db FILE]] [--patient-name NAME]"));
+  CHECK(contains(help.output, "Usage: armtracker exercise"));
+  for (const char* option : {"reach|rom|path", "--replay REC.csv", "--report DIR", "--level 1|2|3", "--patient ID", "--db FILE",
+                             "--patient-name NAME", "--lever-arm on|off"}) {
+    CAPTURE(option);
+    CHECK(contains(help.output, option));
+  }
 }

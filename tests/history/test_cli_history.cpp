@@ -130,6 +130,9 @@ TEST_CASE("cli history: bad databases and options give a clear message, exit 2, 
   CHECK(fileBytes(newer) == newer_bytes);
   const auto help = run("history --help");
   CHECK(help.status == 0);
-  CHECK(contains(help.output, "usage: armtracker history --patient ID [--db FILE] [--out DIR]"));
-  CHECK(contains(run("exercise --help").output, "[--patient ID [--db FILE]]"));
+  for (const char* option : {"Usage: armtracker history", "--patient ID", "--db FILE", "--out DIR"}) {
+    CAPTURE(option);
+    CHECK(contains(help.output, option));
+  }
+  CHECK(contains(run("exercise --help").output, "--db FILE"));
 }

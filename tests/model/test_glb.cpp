@@ -202,7 +202,10 @@ TEST_CASE("glb: assets/models/human.glb is what its own command regenerates, byt
 TEST_CASE("make-model: --help, and bad measurements are a usage error naming the field") {
   const Run help = shell(std::string(ARMTRACKER_EXE) + " make-model --help");
   CHECK(help.status == 0);
-  CHECK(help.output.find("[--upper-arm M] [--forearm M] [--build slim|average|broad]") != std::string::npos);
+  for (const char* option : {"--height M", "--upper-arm M", "--forearm M", "--build slim|average|broad", "--out FILE.glb"}) {
+    CAPTURE(option);
+    CHECK(help.output.find(option) != std::string::npos);
+  }
   const Run listed = shell(std::string(ARMTRACKER_EXE) + " --help");
   CHECK(listed.output.find("make-model") != std::string::npos);
   const Run tall = shell(std::string(ARMTRACKER_EXE) + " make-model --height 2.5 --out /tmp/never.glb");

@@ -7,6 +7,7 @@
 #include "armtracker/conventions.hpp"
 #include "armtracker/filter/param_checks.hpp"
 #include "armtracker/math/so3.hpp"
+#include "armtracker/tracking/track_progress.hpp"
 
 namespace armtracker {
 
@@ -173,6 +174,11 @@ void OutputFrame::resetHeading(const Eigen::Quaterniond& q_enu_from_imu) {
 }
 
 ArmTrack trackRecording(const io::ArmRecording& recording, const ArmTrackingParams& params) {
+  return trackRecording(recording, params, {});
+}
+
+ArmTrack trackRecording(const io::ArmRecording& recording, const ArmTrackingParams& params,
+                        const std::function<void(std::size_t samples_done)>& on_progress) {
   params.validate();
   const bool measured_angle = !recording.elbow_rad.empty();
   if (!measured_angle && recording.pot_raw.empty()) {
@@ -213,6 +219,7 @@ ArmTrack trackRecording(const io::ArmRecording& recording, const ArmTrackingPara
       reference_set = true;
       if (align) means = tposeMeans(search->window());
     }
+    if (on_progress && ((i + 1) % kTrackProgressSamples == 0 || i + 1 == n)) on_progress(i + 1);
   }
   if (!reference_set && n > 0) throw NoTPoseError(noTPoseReason(*search, params));
   Eigen::Quaterniond m_arm_from_imu = align ? tiltAlignment(means) : Eigen::Quaterniond::Identity();
