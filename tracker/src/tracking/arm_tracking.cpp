@@ -8,6 +8,7 @@
 #include "armtracker/filter/param_checks.hpp"
 #include "armtracker/math/so3.hpp"
 #include "armtracker/tracking/arm_tracker.hpp"
+#include "armtracker/tracking/track_progress.hpp"
 
 namespace armtracker {
 
@@ -143,6 +144,11 @@ Eigen::Quaterniond leverArmMounting(const calibration::LeverArmFit& fit, const E
 }
 
 ArmTrack trackRecording(const io::ArmRecording& recording, const ArmTrackingParams& params) {
+  return trackRecording(recording, params, {});
+}
+
+ArmTrack trackRecording(const io::ArmRecording& recording, const ArmTrackingParams& params,
+                        const std::function<void(std::size_t samples_done)>& on_progress) {
   const bool measured_angle = !recording.elbow_rad.empty();
   if (!measured_angle && recording.pot_raw.empty()) {
     throw std::invalid_argument("the recording has neither elbow_deg nor pot_raw: no elbow angle to track");
@@ -180,6 +186,7 @@ ArmTrack trackRecording(const io::ArmRecording& recording, const ArmTrackingPara
     track.elbow_rad.push_back(out.elbow_rad);
     track.elbow_G_m.push_back(out.elbow_G_m);
     track.wrist_G_m.push_back(out.wrist_G_m);
+    if (on_progress && ((i + 1) % kTrackProgressSamples == 0 || i + 1 == n)) on_progress(i + 1);
   }
   if (!reference_set && n > 0) throw NoTPoseError(tracker.noTPoseReason());
   track.lever_arm = tracker.leverArmFit();
