@@ -25,11 +25,10 @@ struct PackedVertex {
 
 // A vertex array over `vertex_buffer` (PackedVertex, as mesh.vert reads it) drawing
 // `indices`, uploaded into a new element buffer returned in `index_buffer`.
-GLuint vertexArray(GLuint vertex_buffer, GLuint& index_buffer, const std::vector<std::uint32_t>& indices) {
-  GLuint vertex_array = 0;
-  glGenVertexArrays(1, &vertex_array);
-  glBindVertexArray(vertex_array);
-  glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer);
+GlVertexArray vertexArray(const GlBuffer& vertex_buffer, GlBuffer& index_buffer, const std::vector<std::uint32_t>& indices) {
+  GlVertexArray vertex_array = GlVertexArray::generate();
+  glBindVertexArray(vertex_array.id());
+  glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer.id());
   const auto stride = static_cast<GLsizei>(sizeof(PackedVertex));
   auto offset = [](std::size_t bytes) { return reinterpret_cast<const void*>(bytes); };
   glEnableVertexAttribArray(si::kPosition);
@@ -42,8 +41,8 @@ GLuint vertexArray(GLuint vertex_buffer, GLuint& index_buffer, const std::vector
   glVertexAttribPointer(si::kWeights, 4, GL_FLOAT, GL_FALSE, stride, offset(offsetof(PackedVertex, weights)));
   glEnableVertexAttribArray(si::kJoints);
   glVertexAttribIPointer(si::kJoints, 4, GL_UNSIGNED_SHORT, stride, offset(offsetof(PackedVertex, joints)));
-  glGenBuffers(1, &index_buffer);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, index_buffer);
+  index_buffer = GlBuffer::generate();
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, index_buffer.id());
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
                GL_STATIC_DRAW);
   glBindVertexArray(0);
@@ -74,8 +73,8 @@ GpuPrimitive upload(const assets::Primitive& primitive) {
   gpu.skin_bounds = skinBounds(primitive);
   gpu.index_count = static_cast<GLsizei>(primitive.indices.size());
   gpu.vertex_count = static_cast<GLsizei>(n);
-  glGenBuffers(1, &gpu.vertex_buffer);
-  glBindBuffer(GL_ARRAY_BUFFER, gpu.vertex_buffer);
+  gpu.vertex_buffer = GlBuffer::generate();
+  glBindBuffer(GL_ARRAY_BUFFER, gpu.vertex_buffer.id());
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(PackedVertex)), vertices.data(),
                GL_STATIC_DRAW);
   gpu.vertex_array = vertexArray(gpu.vertex_buffer, gpu.index_buffer, primitive.indices);
@@ -87,10 +86,9 @@ GpuPrimitive upload(const assets::Primitive& primitive) {
   return gpu;
 }
 
-GLuint uploadTexture(const assets::Image& image, const assets::Texture& texture, bool srgb) {
-  GLuint id = 0;
-  glGenTextures(1, &id);
-  glBindTexture(GL_TEXTURE_2D, id);
+GlTexture uploadTexture(const assets::Image& image, const assets::Texture& texture, bool srgb) {
+  GlTexture gl_texture = GlTexture::generate();
+  glBindTexture(GL_TEXTURE_2D, gl_texture.id());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTexImage2D(GL_TEXTURE_2D, 0, srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, image.width, image.height, 0, GL_RGBA,
                GL_UNSIGNED_BYTE, image.rgba8.data());
@@ -99,7 +97,7 @@ GLuint uploadTexture(const assets::Image& image, const assets::Texture& texture,
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, texture.mag_filter);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, texture.wrap_s);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, texture.wrap_t);
-  return id;
+  return gl_texture;
 }
 
 }  // namespace
@@ -123,8 +121,8 @@ GpuModel::GpuModel(const assets::Model& model) {
     if (node.mesh >= 0) draws_.push_back({static_cast<int>(i), node.mesh, node.skin});
   }
   // Textures are uploaded once per colour space they are used in.
-  srgb_textures_.assign(model.textures.size(), 0);
-  linear_textures_.assign(model.textures.size(), 0);
+  srgb_textures_.resize(model.textures.size());
+  linear_textures_.resize(model.textures.size());
   auto valid = [&](int t) {
     return t >= 0 && static_cast<std::size_t>(t) < model.textures.size() && model.textures[t].image >= 0 &&
            static_cast<std::size_t>(model.textures[t].image) < model.images.size();
@@ -142,26 +140,12 @@ GpuModel::GpuModel(const assets::Model& model) {
   checkGl(("uploading " + model.name).c_str());
 }
 
-GpuModel::~GpuModel() {
-  for (auto& mesh : meshes_) {
-    for (auto& p : mesh) {
-      glDeleteVertexArrays(1, &p.vertex_array);
-      glDeleteVertexArrays(1, &p.shadow_vertex_array);
-      glDeleteBuffers(1, &p.vertex_buffer);
-      glDeleteBuffers(1, &p.index_buffer);
-      glDeleteBuffers(1, &p.shadow_index_buffer);
-    }
-  }
-  for (GLuint t : srgb_textures_) glDeleteTextures(1, &t);
-  for (GLuint t : linear_textures_) glDeleteTextures(1, &t);
-}
-
 GLuint GpuModel::baseColorTexture(int texture) const {
-  return texture >= 0 && static_cast<std::size_t>(texture) < srgb_textures_.size() ? srgb_textures_[texture] : 0;
+  return texture >= 0 && static_cast<std::size_t>(texture) < srgb_textures_.size() ? srgb_textures_[texture].id() : 0;
 }
 
 GLuint GpuModel::linearTexture(int texture) const {
-  return texture >= 0 && static_cast<std::size_t>(texture) < linear_textures_.size() ? linear_textures_[texture] : 0;
+  return texture >= 0 && static_cast<std::size_t>(texture) < linear_textures_.size() ? linear_textures_[texture].id() : 0;
 }
 
 }  // namespace armtracker::gfx

@@ -26,49 +26,41 @@ RenderTarget::RenderTarget(int width, int height, int samples) : width_(width), 
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   samples = std::clamp(samples, 1, static_cast<int>(max_samples));
 
-  glGenFramebuffers(1, &msaa_fbo_);
-  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
-  glGenRenderbuffers(1, &msaa_color_);
-  glBindRenderbuffer(GL_RENDERBUFFER, msaa_color_);
+  msaa_fbo_ = GlFramebuffer::generate();
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_.id());
+  msaa_color_ = GlRenderbuffer::generate();
+  glBindRenderbuffer(GL_RENDERBUFFER, msaa_color_.id());
   glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_SRGB8_ALPHA8, width, height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_.id());
   glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &samples_);
-  glGenRenderbuffers(1, &msaa_depth_);
-  glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
+  msaa_depth_ = GlRenderbuffer::generate();
+  glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_.id());
   glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_.id());
   checkComplete("multisampled", width, height, samples);
 
-  glGenFramebuffers(1, &resolve_fbo_);
-  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
-  glGenTextures(1, &resolve_color_);
-  glBindTexture(GL_TEXTURE_2D, resolve_color_);
+  resolve_fbo_ = GlFramebuffer::generate();
+  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_.id());
+  resolve_color_ = GlTexture::generate();
+  glBindTexture(GL_TEXTURE_2D, resolve_color_.id());
   glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, resolve_color_, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, resolve_color_.id(), 0);
   checkComplete("resolve", width, height, 1);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   checkGl("RenderTarget");
 }
 
-RenderTarget::~RenderTarget() {
-  glDeleteFramebuffers(1, &msaa_fbo_);
-  glDeleteFramebuffers(1, &resolve_fbo_);
-  glDeleteRenderbuffers(1, &msaa_color_);
-  glDeleteRenderbuffers(1, &msaa_depth_);
-  glDeleteTextures(1, &resolve_color_);
-}
-
 void RenderTarget::bind() const {
-  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_.id());
   glViewport(0, 0, width_, height_);
 }
 
 void RenderTarget::resolve() const {
   ++resolve_count_;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_.id());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_.id());
   glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
@@ -77,13 +69,13 @@ void RenderTarget::resolve(const PixelRect& rect) const {
   const int y0 = std::clamp(rect.y0, 0, height_), y1 = std::clamp(rect.y1, 0, height_);
   ++resolve_count_;
   if (x0 >= x1 || y0 >= y1) return;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_.id());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_.id());
   glBlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
 void RenderTarget::blitTo(GLuint framebuffer, int width, int height) const {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_.id());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
   glBlitFramebuffer(0, 0, width_, height_, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
 }
@@ -93,7 +85,7 @@ Image8 RenderTarget::readPixels() const {
   image.width = width_;
   image.height = height_;
   image.rgba.resize(static_cast<std::size_t>(width_) * height_ * 4);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_.id());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
   // GL's rows run bottom to top; images top to bottom.

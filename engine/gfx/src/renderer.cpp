@@ -40,14 +40,13 @@ std::filesystem::file_time_type newestShader(const std::filesystem::path& dir) {
 
 }  // namespace
 
-Renderer::Renderer(std::filesystem::path shader_dir) : shader_dir_(std::move(shader_dir)), programs_(loadPrograms()) {
-  shader_time_ = newestShader(shader_dir_);
-  glGenBuffers(1, &joints_ubo_);
-  glBindBuffer(GL_UNIFORM_BUFFER, joints_ubo_);
+Renderer::Renderer(std::filesystem::path shader_dir) : shader_dir_(std::move(shader_dir)) {
+  joints_ubo_ = GlBuffer::generate();
+  glBindBuffer(GL_UNIFORM_BUFFER, joints_ubo_.id());
   glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(si::kMaxJoints * sizeof(glm::mat4)), nullptr, GL_DYNAMIC_DRAW);
 
-  glGenTextures(1, &shadow_depth_);
-  glBindTexture(GL_TEXTURE_2D, shadow_depth_);
+  shadow_depth_ = GlTexture::generate();
+  glBindTexture(GL_TEXTURE_2D, shadow_depth_.id());
   glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, shadow_size_, shadow_size_, 0, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -55,25 +54,25 @@ Renderer::Renderer(std::filesystem::path shader_dir) : shader_dir_(std::move(sha
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-  glGenFramebuffers(1, &shadow_fbo_);
-  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_depth_, 0);
+  shadow_fbo_ = GlFramebuffer::generate();
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_.id());
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_depth_.id(), 0);
   glDrawBuffer(GL_NONE);
   glReadBuffer(GL_NONE);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) throw GfxError("shadow map framebuffer incomplete");
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
-  glGenVertexArrays(1, &floor_vao_);
-  glBindVertexArray(floor_vao_);
-  glGenBuffers(1, &floor_vbo_);
-  glBindBuffer(GL_ARRAY_BUFFER, floor_vbo_);
+  floor_vao_ = GlVertexArray::generate();
+  glBindVertexArray(floor_vao_.id());
+  floor_vbo_ = GlBuffer::generate();
+  glBindBuffer(GL_ARRAY_BUFFER, floor_vbo_.id());
   glEnableVertexAttribArray(si::kPosition);
   glVertexAttribPointer(si::kPosition, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
 
-  glGenVertexArrays(1, &ribbon_vao_);
-  glBindVertexArray(ribbon_vao_);
-  glGenBuffers(1, &ribbon_vbo_);
-  glBindBuffer(GL_ARRAY_BUFFER, ribbon_vbo_);
+  ribbon_vao_ = GlVertexArray::generate();
+  glBindVertexArray(ribbon_vao_.id());
+  ribbon_vbo_ = GlBuffer::generate();
+  glBindBuffer(GL_ARRAY_BUFFER, ribbon_vbo_.id());
   glEnableVertexAttribArray(si::kLinePosition);
   glVertexAttribPointer(si::kLinePosition, 3, GL_FLOAT, GL_FALSE, sizeof(RibbonVertex), nullptr);
   glEnableVertexAttribArray(si::kLineColor);
@@ -81,18 +80,8 @@ Renderer::Renderer(std::filesystem::path shader_dir) : shader_dir_(std::move(sha
                         reinterpret_cast<const void*>(offsetof(RibbonVertex, color)));
   glBindVertexArray(0);
   checkGl("Renderer setup");
-}
-
-Renderer::~Renderer() {
-  glDeleteBuffers(1, &joints_ubo_);
-  glDeleteFramebuffers(1, &shadow_fbo_);
-  glDeleteTextures(1, &shadow_depth_);
-  glDeleteVertexArrays(1, &floor_vao_);
-  glDeleteBuffers(1, &floor_vbo_);
-  glDeleteFramebuffers(1, &background_fbo_);
-  glDeleteRenderbuffers(1, &background_color_);
-  glDeleteVertexArrays(1, &ribbon_vao_);
-  glDeleteBuffers(1, &ribbon_vbo_);
+  shader_time_ = newestShader(shader_dir_);
+  programs_ = loadPrograms();
 }
 
 Renderer::Programs Renderer::loadPrograms() const {
@@ -172,10 +161,10 @@ void Renderer::drawModel(const FrameScene& scene, const ShaderProgram& program, 
     const bool skinned = draw.skin >= 0 && static_cast<std::size_t>(draw.skin) < scene.joint_matrices.size();
     if (skinned) {
       const auto& joints = scene.joint_matrices[draw.skin];
-      glBindBuffer(GL_UNIFORM_BUFFER, joints_ubo_);
+      glBindBuffer(GL_UNIFORM_BUFFER, joints_ubo_.id());
       glBufferSubData(GL_UNIFORM_BUFFER, 0, static_cast<GLsizeiptr>(std::min(joints.size(), si::kMaxJoints) * sizeof(glm::mat4)),
                       joints.data());
-      glBindBufferBase(GL_UNIFORM_BUFFER, si::kJointsBinding, joints_ubo_);
+      glBindBufferBase(GL_UNIFORM_BUFFER, si::kJointsBinding, joints_ubo_.id());
     }
     // glTF §3.7.3.3: a skinned mesh ignores its node's transform; the joints place it.
     const glm::mat4 node_global = !skinned && static_cast<std::size_t>(draw.node) < scene.node_globals.size()
@@ -216,7 +205,7 @@ void Renderer::drawModel(const FrameScene& scene, const ShaderProgram& program, 
         if (m.double_sided) glDisable(GL_CULL_FACE); else glEnable(GL_CULL_FACE);
       }
       // The shadow map takes the coarser proxy of the same vertices (shadow_proxy.hpp).
-      glBindVertexArray(depth_only ? primitive.shadow_vertex_array : primitive.vertex_array);
+      glBindVertexArray(depth_only ? primitive.shadow_vertex_array.id() : primitive.vertex_array.id());
       glDrawElements(GL_TRIANGLES, depth_only ? primitive.shadow_index_count : primitive.index_count, GL_UNSIGNED_INT, nullptr);
     }
   }
@@ -228,7 +217,7 @@ void Renderer::drawShadowMap(const FrameScene& scene, const glm::mat4& light_cli
   GLint viewport[4];
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_fbo);
   glGetIntegerv(GL_VIEWPORT, viewport);
-  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_.id());
   glViewport(0, 0, shadow_size_, shadow_size_);
   glClear(GL_DEPTH_BUFFER_BIT);
   // Back faces only: the lit side's depth never competes with the surface it shades (no acne)
@@ -299,8 +288,8 @@ void Renderer::drawRibbons(const FrameScene& scene, const glm::mat4& clip_from_w
   for (const RibbonVertex& v : vertices) drawn_points_world_.emplace_back(v.position[0], v.position[1], v.position[2]);
   programs_.line.use();
   setMat4(programs_.line, "u_clip_from_world", clip_from_world);
-  glBindVertexArray(ribbon_vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, ribbon_vbo_);
+  glBindVertexArray(ribbon_vao_.id());
+  glBindBuffer(GL_ARRAY_BUFFER, ribbon_vbo_.id());
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(RibbonVertex)), vertices.data(), GL_STREAM_DRAW);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -353,8 +342,8 @@ void Renderer::drawFloor(const FrameScene& scene, const glm::mat4& clip_from_wor
   setVec3(floor, "u_sky_color", scene.lights.sky_color);
   glUniform1f(floor.uniform("u_exposure"), scene.lights.exposure);
   glUniform1i(floor.uniform("u_shadow_map"), si::kShadowUnit);
-  glBindVertexArray(floor_vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, floor_vbo_);
+  glBindVertexArray(floor_vao_.id());
+  glBindBuffer(GL_ARRAY_BUFFER, floor_vbo_.id());
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(fan.size() * sizeof(glm::vec3)), fan.data(), GL_STREAM_DRAW);
   glDisable(GL_CULL_FACE);
   if (pass != FloorPass::kDepthTested) {
@@ -378,17 +367,16 @@ void Renderer::drawBackground(const FrameScene& scene, const RenderTarget& targe
   if (!background_key_ || !(*background_key_ == key)) {
     if (!background_key_ || background_key_->width != key.width || background_key_->height != key.height ||
         background_key_->samples != key.samples) {
-      glDeleteFramebuffers(1, &background_fbo_);
-      glDeleteRenderbuffers(1, &background_color_);
-      glGenRenderbuffers(1, &background_color_);
-      glBindRenderbuffer(GL_RENDERBUFFER, background_color_);
+      background_fbo_.reset();
+      background_color_ = GlRenderbuffer::generate();
+      glBindRenderbuffer(GL_RENDERBUFFER, background_color_.id());
       glRenderbufferStorageMultisample(GL_RENDERBUFFER, target.samples(), GL_SRGB8_ALPHA8, target.width(), target.height());
-      glGenFramebuffers(1, &background_fbo_);
-      glBindFramebuffer(GL_FRAMEBUFFER, background_fbo_);
-      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, background_color_);
+      background_fbo_ = GlFramebuffer::generate();
+      glBindFramebuffer(GL_FRAMEBUFFER, background_fbo_.id());
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, background_color_.id());
       if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) throw GfxError("background framebuffer incomplete");
     }
-    glBindFramebuffer(GL_FRAMEBUFFER, background_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, background_fbo_.id());
     const glm::vec3& bg = scene.lights.background;
     glClearColor(bg.r, bg.g, bg.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
@@ -397,7 +385,7 @@ void Renderer::drawBackground(const FrameScene& scene, const RenderTarget& targe
     ++background_version_;
     last_frame_.background_redrawn = true;
   }
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, background_fbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, background_fbo_.id());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.multisampledFramebuffer());
   glBlitFramebuffer(0, 0, target.width(), target.height(), 0, 0, target.width(), target.height(), GL_COLOR_BUFFER_BIT,
                     GL_NEAREST);
@@ -439,7 +427,7 @@ void Renderer::draw(const FrameScene& scene, const RenderTarget& target, Shading
   }
   const auto& lights = scene.lights;
   glActiveTexture(GL_TEXTURE0 + si::kShadowUnit);
-  glBindTexture(GL_TEXTURE_2D, shadow_depth_);
+  glBindTexture(GL_TEXTURE_2D, shadow_depth_.id());
   if (!below_floor) drawFloor(scene, clip_from_world, light, FloorPass::kShadowFootprint);
 
   // The figure, depth-tested against itself only.

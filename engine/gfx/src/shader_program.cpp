@@ -46,18 +46,17 @@ std::string infoLog(GLuint object, void (*get_iv)(GLuint, GLenum, GLint*), void 
   return log.c_str();
 }
 
-GLuint compileStage(GLenum stage, const std::filesystem::path& file, const std::vector<std::string>& defines) {
+GlShader compileStage(GLenum stage, const std::filesystem::path& file, const std::vector<std::string>& defines) {
   std::string source = readShaderFile(file);
   const int inserted = insertDefines(source, defines);
-  const GLuint shader = glCreateShader(stage);
+  GlShader shader(glCreateShader(stage));
   const char* text = source.c_str();
-  glShaderSource(shader, 1, &text, nullptr);
-  glCompileShader(shader);
+  glShaderSource(shader.id(), 1, &text, nullptr);
+  glCompileShader(shader.id());
   GLint ok = GL_FALSE;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
   if (ok != GL_TRUE) {
-    const std::string log = infoLog(shader, glGetShaderiv, glGetShaderInfoLog);
-    glDeleteShader(shader);
+    const std::string log = infoLog(shader.id(), glGetShaderiv, glGetShaderInfoLog);
     throw GfxError(file.string() + ": compile failed:\n" + annotateShaderLog(log, file.string(), inserted));
   }
   return shader;
@@ -96,53 +95,24 @@ std::string annotateShaderLog(const std::string& log, const std::string& file, i
 ShaderProgram::ShaderProgram(const std::filesystem::path& vertex_file, const std::filesystem::path& fragment_file,
                              const std::vector<std::string>& defines, const std::vector<std::string>& feedback_varyings)
     : vertex_file_(vertex_file), fragment_file_(fragment_file) {
-  const GLuint vs = compileStage(GL_VERTEX_SHADER, vertex_file, defines);
-  GLuint fs = 0;
-  try {
-    fs = compileStage(GL_FRAGMENT_SHADER, fragment_file, defines);
-  } catch (...) {
-    glDeleteShader(vs);
-    throw;
-  }
-  program_ = glCreateProgram();
-  glAttachShader(program_, vs);
-  glAttachShader(program_, fs);
+  const GlShader vs = compileStage(GL_VERTEX_SHADER, vertex_file, defines);
+  const GlShader fs = compileStage(GL_FRAGMENT_SHADER, fragment_file, defines);
+  GlProgram program(glCreateProgram());
+  glAttachShader(program.id(), vs.id());
+  glAttachShader(program.id(), fs.id());
   if (!feedback_varyings.empty()) {
     std::vector<const char*> names;
     for (const auto& v : feedback_varyings) names.push_back(v.c_str());
-    glTransformFeedbackVaryings(program_, static_cast<GLsizei>(names.size()), names.data(), GL_INTERLEAVED_ATTRIBS);
+    glTransformFeedbackVaryings(program.id(), static_cast<GLsizei>(names.size()), names.data(), GL_INTERLEAVED_ATTRIBS);
   }
-  glLinkProgram(program_);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
+  glLinkProgram(program.id());
   GLint ok = GL_FALSE;
-  glGetProgramiv(program_, GL_LINK_STATUS, &ok);
+  glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
   if (ok != GL_TRUE) {
-    const std::string log = infoLog(program_, glGetProgramiv, glGetProgramInfoLog);
-    glDeleteProgram(program_);
-    program_ = 0;
+    const std::string log = infoLog(program.id(), glGetProgramiv, glGetProgramInfoLog);
     throw GfxError(vertex_file.string() + " + " + fragment_file.string() + ": link failed:\n" + log);
   }
-}
-
-ShaderProgram::~ShaderProgram() {
-  if (program_) glDeleteProgram(program_);
-}
-
-ShaderProgram::ShaderProgram(ShaderProgram&& other) noexcept
-    : program_(other.program_), vertex_file_(std::move(other.vertex_file_)), fragment_file_(std::move(other.fragment_file_)) {
-  other.program_ = 0;
-}
-
-ShaderProgram& ShaderProgram::operator=(ShaderProgram&& other) noexcept {
-  if (this != &other) {
-    if (program_) glDeleteProgram(program_);
-    program_ = other.program_;
-    vertex_file_ = std::move(other.vertex_file_);
-    fragment_file_ = std::move(other.fragment_file_);
-    other.program_ = 0;
-  }
-  return *this;
+  program_ = std::move(program);
 }
 
 std::filesystem::file_time_type ShaderProgram::sourceTime() const {

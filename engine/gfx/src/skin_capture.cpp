@@ -18,18 +18,17 @@ SkinCapture::SkinCapture(const std::filesystem::path& shader_dir)
 SkinnedVertices SkinCapture::run(const GpuPrimitive& primitive, const std::vector<glm::mat4>& joint_matrices,
                                  const glm::mat4& world_from_mesh) {
   const auto count = static_cast<std::size_t>(primitive.vertex_count);
-  GLuint joints = 0, feedback = 0;
-  glGenBuffers(1, &joints);
-  glBindBuffer(GL_UNIFORM_BUFFER, joints);
+  const GlBuffer joints = GlBuffer::generate();
+  glBindBuffer(GL_UNIFORM_BUFFER, joints.id());
   glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(shader_interface::kMaxJoints * sizeof(glm::mat4)), nullptr,
                GL_STATIC_DRAW);
   const std::size_t used = std::min(joint_matrices.size(), shader_interface::kMaxJoints);
   if (used) glBufferSubData(GL_UNIFORM_BUFFER, 0, static_cast<GLsizeiptr>(used * sizeof(glm::mat4)), joint_matrices.data());
-  glBindBufferBase(GL_UNIFORM_BUFFER, shader_interface::kJointsBinding, joints);
-  glGenBuffers(1, &feedback);
-  glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, feedback);
+  glBindBufferBase(GL_UNIFORM_BUFFER, shader_interface::kJointsBinding, joints.id());
+  const GlBuffer feedback = GlBuffer::generate();
+  glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, feedback.id());
   glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, static_cast<GLsizeiptr>(count * 6 * sizeof(float)), nullptr, GL_STATIC_READ);
-  glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, feedback);
+  glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, feedback.id());
 
   target_.bind();
   program_.use();
@@ -38,7 +37,7 @@ SkinnedVertices SkinCapture::run(const GpuPrimitive& primitive, const std::vecto
   glUniformMatrix4fv(program_.uniform("u_clip_from_world"), 1, GL_FALSE, glm::value_ptr(identity));
   glUniform1i(program_.uniform("u_skinned"), joint_matrices.empty() ? 0 : 1);
   glEnable(GL_RASTERIZER_DISCARD);
-  glBindVertexArray(primitive.vertex_array);
+  glBindVertexArray(primitive.vertex_array.id());
   glBeginTransformFeedback(GL_POINTS);
   glDrawArrays(GL_POINTS, 0, primitive.vertex_count);
   glEndTransformFeedback();
@@ -47,8 +46,6 @@ SkinnedVertices SkinCapture::run(const GpuPrimitive& primitive, const std::vecto
 
   std::vector<float> data(count * 6);
   glGetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data());
-  glDeleteBuffers(1, &feedback);
-  glDeleteBuffers(1, &joints);
   checkGl("skin capture");
   SkinnedVertices out;
   out.positions.resize(count);

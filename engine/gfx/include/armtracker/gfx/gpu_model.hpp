@@ -9,19 +9,19 @@
 
 #include "armtracker/assets/model.hpp"
 #include "armtracker/gfx/frame_bounds.hpp"
-#include "armtracker/gfx/gl.hpp"
+#include "armtracker/gfx/gl_handles.hpp"
 
 namespace armtracker::gfx {
 
 struct GpuPrimitive {
-  GLuint vertex_array = 0;
-  GLuint vertex_buffer = 0;
-  GLuint index_buffer = 0;
+  GlVertexArray vertex_array;
+  GlBuffer vertex_buffer;
+  GlBuffer index_buffer;
   GLsizei index_count = 0;
   GLsizei vertex_count = 0;
   // The shadow pass's coarser triangles over the same vertices (shadow_proxy.hpp).
-  GLuint shadow_vertex_array = 0;
-  GLuint shadow_index_buffer = 0;
+  GlVertexArray shadow_vertex_array;
+  GlBuffer shadow_index_buffer;
   GLsizei shadow_index_count = 0;
   int material = -1;  // index into the model's materials, -1 = glTF's default material
   glm::vec3 bounds_min{0.0f}, bounds_max{0.0f};  // of the positions, mesh space (bind pose)
@@ -39,9 +39,6 @@ class GpuModel {
   // Throws GfxError naming the model and item that cannot be drawn (e.g. a skin with more
   // joints than mesh.vert's block holds).
   explicit GpuModel(const assets::Model& model);
-  ~GpuModel();
-  GpuModel(const GpuModel&) = delete;
-  GpuModel& operator=(const GpuModel&) = delete;
 
   const std::vector<std::vector<GpuPrimitive>>& meshes() const { return meshes_; }
   const std::vector<GpuDraw>& draws() const { return draws_; }
@@ -53,7 +50,7 @@ class GpuModel {
  private:
   std::vector<std::vector<GpuPrimitive>> meshes_;
   std::vector<GpuDraw> draws_;
-  std::vector<GLuint> srgb_textures_, linear_textures_;  // per model texture, 0 until needed
+  std::vector<GlTexture> srgb_textures_, linear_textures_;  // per model texture, none until needed
   std::size_t triangles_ = 0;
 };
 

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "armtracker/gfx/gl.hpp"
+#include "armtracker/gfx/gl_handles.hpp"
 
 namespace armtracker::gfx {
 
@@ -24,17 +24,14 @@ struct PixelRect {
 class RenderTarget {
  public:
   RenderTarget(int width, int height, int samples);  // samples 1 = no MSAA; throws GfxError
-  ~RenderTarget();
-  RenderTarget(const RenderTarget&) = delete;
-  RenderTarget& operator=(const RenderTarget&) = delete;
 
   int width() const { return width_; }
   int height() const { return height_; }
   int samples() const { return samples_; }  // as the driver made them: it may round up
-  GLuint multisampledFramebuffer() const { return msaa_fbo_; }
+  GLuint multisampledFramebuffer() const { return msaa_fbo_.id(); }
   // The single-sample sRGB buffer that resolve() writes and readPixels() reads; a caller may
   // compose into it directly (blitTo from another target, a UI layer) and read that back.
-  GLuint resolvedFramebuffer() const { return resolve_fbo_; }
+  GLuint resolvedFramebuffer() const { return resolve_fbo_.id(); }
   void bind() const;          // draw into the multisampled buffers
   void resolve() const;       // MSAA -> the single-sample sRGB buffer
   void resolve(const PixelRect& rect) const;  // only that rectangle (clamped to the target)
@@ -48,8 +45,10 @@ class RenderTarget {
   int width_, height_;
   int samples_ = 0;
   mutable std::uint64_t resolve_count_ = 0;
-  GLuint msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;
-  GLuint resolve_fbo_ = 0, resolve_color_ = 0;
+  GlFramebuffer msaa_fbo_;
+  GlRenderbuffer msaa_color_, msaa_depth_;
+  GlFramebuffer resolve_fbo_;
+  GlTexture resolve_color_;
 };
 
 }  // namespace armtracker::gfx

@@ -11,6 +11,7 @@
 
 #include "armtracker/assets/model.hpp"
 #include "armtracker/gfx/camera.hpp"
+#include "armtracker/gfx/gl_handles.hpp"
 #include "armtracker/gfx/gpu_model.hpp"
 #include "armtracker/gfx/render_target.hpp"
 #include "armtracker/gfx/shader_program.hpp"
@@ -73,8 +74,10 @@ enum class ShadingMode { kFull, kUnlitBaseline };
 
 class Renderer {
  public:
-  explicit Renderer(std::filesystem::path shader_dir = shaderDirectory());  // throws GfxError
-  ~Renderer();
+  // Throws GfxError (an incomplete framebuffer, a shader that does not load); the GL objects
+  // made by then are freed by their handles. The programs load last, after every object, so
+  // a bad shader directory fails it there (tests/engine/test_gl_handles.cpp).
+  explicit Renderer(std::filesystem::path shader_dir = shaderDirectory());
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
@@ -135,17 +138,20 @@ class Renderer {
   std::filesystem::path shader_dir_;
   Programs programs_;
   std::filesystem::file_time_type shader_time_;
-  GLuint joints_ubo_ = 0;
-  GLuint shadow_fbo_ = 0, shadow_depth_ = 0;
+  GlBuffer joints_ubo_;
+  GlFramebuffer shadow_fbo_;
+  GlTexture shadow_depth_;
   int shadow_size_ = 512;  // 4 mm texels over a standing figure (keyLight): cheap on llvmpipe
-  GLuint floor_vao_ = 0, floor_vbo_ = 0;
-  GLuint background_fbo_ = 0, background_color_ = 0;  // multisampled, as the target's colour
+  GlVertexArray floor_vao_;
+  GlBuffer floor_vbo_;
+  GlFramebuffer background_fbo_;
+  GlRenderbuffer background_color_;  // multisampled, as the target's colour
   std::uint64_t background_version_ = 0;  // counts redraws
   std::optional<BackgroundKey> background_key_;
   // The last frame draw() drew: into which target, over the cached background or not, and
   // the rectangle it drew in (none: unknown, resolve everything).
   struct LastFrame {
-    GLuint target_fbo = 0;
+    GLuint target_fbo = 0;  // the target's name, to recognise it (owned by the target)
     int width = 0, height = 0;
     bool over_background = false;
     bool background_redrawn = false;  // then resolving it as well would cost more than it saves
@@ -162,7 +168,8 @@ class Renderer {
   };
   Resolved resolved_;
   std::vector<glm::vec3> drawn_points_world_;  // this frame's, for last_frame_.region
-  GLuint ribbon_vao_ = 0, ribbon_vbo_ = 0;
+  GlVertexArray ribbon_vao_;
+  GlBuffer ribbon_vbo_;
 };
 
 }  // namespace armtracker::gfx

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "armtracker/gfx/gl.hpp"
+#include "armtracker/gfx/gl_handles.hpp"
 
 namespace armtracker::gfx {
 
@@ -22,21 +22,16 @@ class ShaderProgram {
   // captured by transform feedback, interleaved, in that order.
   ShaderProgram(const std::filesystem::path& vertex_file, const std::filesystem::path& fragment_file,
                 const std::vector<std::string>& defines = {}, const std::vector<std::string>& feedback_varyings = {});
-  ~ShaderProgram();
-  ShaderProgram(ShaderProgram&& other) noexcept;
-  ShaderProgram& operator=(ShaderProgram&& other) noexcept;
-  ShaderProgram(const ShaderProgram&) = delete;
-  ShaderProgram& operator=(const ShaderProgram&) = delete;
 
-  GLuint id() const { return program_; }
-  void use() const { glUseProgram(program_); }
+  GLuint id() const { return program_.id(); }
+  void use() const { glUseProgram(program_.id()); }
   // -1 when the program has no active uniform of that name (setting it is then a no-op).
-  GLint uniform(const char* name) const { return glGetUniformLocation(program_, name); }
+  GLint uniform(const char* name) const { return glGetUniformLocation(program_.id(), name); }
   // Newest modification time of the stage files, for hot reload.
   std::filesystem::file_time_type sourceTime() const;
 
  private:
-  GLuint program_ = 0;
+  GlProgram program_;
   std::filesystem::path vertex_file_, fragment_file_;
 };
 
