@@ -5,7 +5,8 @@
 #   animation/  keyframed rotations added to a .glb (the glTF export of a recording)
 #   gfx/        OpenGL 3.3 core: contexts (EGL headless, GLFW window), shaders, the renderer
 #   view/       the tracked arm as a scene: posed model, trails, gizmo, camera framing
-#   ui/         Dear ImGui panels (calibration, tuning, device, recording) and the viewer session
+#   ui/         Dear ImGui panels (calibration, tuning, device, recording, exercise), profiles, presets
+#   viewer/     the viewer's session: the pipeline and its source, the panels' edits applied
 #   exercise_report/  rehabilitation exercise reports (HTML, PDF, JSON, CSV, PNG; cairo)
 #   history/    the patients' exercise sessions in SQLite, and progress.html drawn from them
 #   audio/      the patient's view's confirmation chime (ALSA; silent without a device)

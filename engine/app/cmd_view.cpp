@@ -24,7 +24,7 @@
 #include "exercise_options.hpp"
 #include "live_outputs.hpp"
 #include "armtracker/stream/udp_sender.hpp"
-#include "armtracker/ui/viewer_session.hpp"
+#include "armtracker/viewer/viewer_session.hpp"
 
 namespace armtracker::cli {
 
@@ -177,7 +177,7 @@ int runView(const std::vector<std::string>& words) {
   }
   LiveOutputs outputs(outputs_params);
   // The session starts on the source the options name; the device panel can switch it.
-  ui::ViewerSession session(pipeline_params, sim, outputs.hooks());
+  viewer::ViewerSession session(pipeline_params, sim, outputs.hooks());
   if (const auto db = args.value("--db")) session.setHistoryFile(*db);
   ui::SourceRequest request;
   if (const auto device = args.value("--device")) {

@@ -60,8 +60,8 @@ LiveOutputs::LiveOutputs(LiveOutputParams params) : params_(std::move(params)) {
 
 LiveOutputs::~LiveOutputs() { stopRecording(); }
 
-ui::RecorderHooks LiveOutputs::hooks() {
-  ui::RecorderHooks h;
+viewer::RecorderHooks LiveOutputs::hooks() {
+  viewer::RecorderHooks h;
   h.start = [this](const std::string& file) { startRecording(file); };
   h.stop = [this] { return stopRecording(); };
   h.recorded_s = [this] {
@@ -100,7 +100,7 @@ void LiveOutputs::startRecording(const std::string& file) {
   recording_first_t_s_ = recording_last_t_s_ = -1.0;
 }
 
-ui::RecordingResult LiveOutputs::stopRecording() {
+viewer::RecordingResult LiveOutputs::stopRecording() {
   std::unique_ptr<io::Recorder> finished;
   {
     const std::lock_guard<std::mutex> lock(recorder_mutex_);

@@ -2,7 +2,7 @@
 // What a live session does with each tracked sample besides drawing it, on the pipeline's
 // worker thread (PipelineParams::on_state): the UDP pose stream and VMC (stream/), the
 // crash-safe recording (io/recorder.hpp, started and stopped from the recording panel). (An
-// exercise is fed by ui::ViewerSession, which wraps this hook.) Each is optional; none can stop the tracking (the
+// exercise is fed by viewer::ViewerSession, which wraps this hook.) Each is optional; none can stop the tracking (the
 // streamer counts failures, the recorder reports them in its status).
 #include <atomic>
 #include <memory>
@@ -13,7 +13,7 @@
 #include "armtracker/assets/arm_rig.hpp"
 #include "armtracker/io/recorder.hpp"
 #include "armtracker/stream/pose_streamer.hpp"
-#include "armtracker/ui/viewer_session.hpp"
+#include "armtracker/viewer/viewer_session.hpp"
 
 namespace armtracker::cli {
 
@@ -37,7 +37,7 @@ class LiveOutputs {
 
   // For the viewer session: the recording panel's start/stop, and the per-sample hook that
   // feeds every output (the session installs it as the pipeline's on_state).
-  ui::RecorderHooks hooks();
+  viewer::RecorderHooks hooks();
   void onState(const pipeline::ArmState& state, const pipeline::RawSample& sample);
   // A state published without a sample (link lost, failed): VMC reports it.
   void onStatus(const pipeline::ArmState& state);
@@ -46,7 +46,7 @@ class LiveOutputs {
 
  private:
   void startRecording(const std::string& file);
-  ui::RecordingResult stopRecording();
+  viewer::RecordingResult stopRecording();
 
   LiveOutputParams params_;
   std::unique_ptr<stream::PoseStreamer> streamer_;

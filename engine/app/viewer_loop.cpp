@@ -80,7 +80,7 @@ std::optional<double> sampleAgeMs(const pipeline::ArmState& state) {
 
 // The drawn arm follows the tracked one: a profile put into use (another side or other
 // lengths) refits the model. True if it was rebuilt (the caller re-aims its camera).
-bool followArm(const ui::ViewerSession& session, const ViewOptions& options, std::unique_ptr<view::ArmView>& arm_view) {
+bool followArm(const viewer::ViewerSession& session, const ViewOptions& options, std::unique_ptr<view::ArmView>& arm_view) {
   const ArmGeometry& want = session.geometry();
   const ArmGeometry& have = arm_view->geometry();
   if (want.side == have.side && want.upper_arm_length_m == have.upper_arm_length_m &&
@@ -110,7 +110,7 @@ class FrameRate {
 
 // The viewer's status over the view (view_status.hpp): the banner when the figure is not
 // live, and the status bar. Between beginFrame and endFrame.
-void drawViewStatus(ui::ViewerSession& session, const pipeline::ArmState& latest, const ui::HeadingView& heading,
+void drawViewStatus(viewer::ViewerSession& session, const pipeline::ArmState& latest, const ui::HeadingView& heading,
                     float view_width, int height, const FrameRate& frame_rate) {
   std::optional<ui::LinkBanner> banner;
   pipeline::PipelineStats st;
@@ -188,7 +188,7 @@ void printFrameStats(const FrameStats& stats, const pipeline::PipelineStats& p) 
   if (p.link.um7) std::fprintf(stderr, "device: %s\n", device::um7Summary(*p.link.um7).c_str());
 }
 
-FrameStats runViewerHeadless(ui::ViewerSession& session, const ArmTrackingParams& params, const ViewOptions& options,
+FrameStats runViewerHeadless(viewer::ViewerSession& session, const ArmTrackingParams& params, const ViewOptions& options,
                              const ViewerRun& run) {
   gfx::HeadlessContext context;
   gfx::Renderer renderer;
@@ -268,7 +268,7 @@ FrameStats runViewerHeadless(ui::ViewerSession& session, const ArmTrackingParams
   return stats.finish();
 }
 
-FrameStats runViewerWindow(ui::ViewerSession& session, const ArmTrackingParams& params, const ViewOptions& options,
+FrameStats runViewerWindow(viewer::ViewerSession& session, const ArmTrackingParams& params, const ViewOptions& options,
                            const ViewerRun& run) {
   gfx::Window window(options.width, options.height, "armtracker");
   gfx::Renderer renderer;

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "armtracker/pipeline/pipeline.hpp"
-#include "armtracker/ui/viewer_session.hpp"
+#include "armtracker/viewer/viewer_session.hpp"
 #include "view_options.hpp"
 
 namespace armtracker::cli {
@@ -32,9 +32,9 @@ struct FrameStats {
 };
 
 // The session must be connected; it may be reconnected by the panels during the run.
-FrameStats runViewerWindow(ui::ViewerSession& session, const ArmTrackingParams& params, const ViewOptions& options,
+FrameStats runViewerWindow(viewer::ViewerSession& session, const ArmTrackingParams& params, const ViewOptions& options,
                            const ViewerRun& run);
-FrameStats runViewerHeadless(ui::ViewerSession& session, const ArmTrackingParams& params, const ViewOptions& options,
+FrameStats runViewerHeadless(viewer::ViewerSession& session, const ArmTrackingParams& params, const ViewOptions& options,
                              const ViewerRun& run);
 void printFrameStats(const FrameStats& stats, const pipeline::PipelineStats& pipeline_stats);
 

@@ -4,7 +4,9 @@
 // calibration wizard, presets and profiles, auto-tune, and the recorder hook. Each frame the
 // loop asks for the panels' snapshot (views()), draws, and hands the edits back (apply())
 // after presenting: the panels never touch the pipeline themselves (docs/conventions.md,
-// "Panels and the frame loop").
+// "Panels and the frame loop"). It runs threads (the pipeline's worker, the virtual device's
+// streamer, auto-tune) and reads and writes files, which ui/'s panels never do, so it is a
+// library of its own above them (engine/viewer).
 #include <atomic>
 #include <filesystem>
 #include <functional>
@@ -25,7 +27,7 @@
 #include "armtracker/ui/mag_trust_monitor.hpp"
 #include "armtracker/ui/panels.hpp"
 
-namespace armtracker::ui {
+namespace armtracker::viewer {
 
 // The recorder (io/recorder.hpp, issue 7) plugs in here: start(file) begins writing the
 // pipeline's samples (through PipelineParams::on_state), stop() closes the file, and
@@ -61,7 +63,7 @@ class ViewerSession {
   // Stops the running pipeline (if any) and starts one on the requested source. A replay
   // file is read here, so a bad file is reported (in the device panel, or thrown with
   // `throw_errors`) instead of failing on the worker.
-  void connect(const SourceRequest& request, bool throw_errors = false);
+  void connect(const ui::SourceRequest& request, bool throw_errors = false);
   void disconnect();
   bool connected() const { return pipeline_ != nullptr; }
   // The arm being tracked (side, l_u, l_f): the command line's, or a profile's once it is used.
@@ -78,21 +80,21 @@ class ViewerSession {
 
   // This frame's snapshot for the panels. Also feeds the wizard the samples that arrived
   // since the previous call.
-  const PanelViews& views();
+  const ui::PanelViews& views();
   // Applies the edits, then ends a running exercise whose time is up or whose reach targets
   // are all done (writing its report), so the frame loop calls it after every frame.
-  void apply(const PanelEdits& edits);
-  PanelStates& panelStates() { return panel_states_; }
+  void apply(const ui::PanelEdits& edits);
+  ui::PanelStates& panelStates() { return panel_states_; }
 
  private:
-  pipeline::SourceFactory factoryFor(const SourceRequest& request);
+  pipeline::SourceFactory factoryFor(const ui::SourceRequest& request);
   void startPipeline();
   void feedWizard();
-  void applyFilterEdits(const FilterEdits& edits);
-  void applyCalibrationEdits(const CalibrationEdits& edits);
-  void applyRecordingEdits(const RecordingEdits& edits);
-  void applyExerciseEdits(const ExerciseEdits& edits);
-  void startExercise(const ExerciseRequest& request);
+  void applyFilterEdits(const ui::FilterEdits& edits);
+  void applyCalibrationEdits(const ui::CalibrationEdits& edits);
+  void applyRecordingEdits(const ui::RecordingEdits& edits);
+  void applyExerciseEdits(const ui::ExerciseEdits& edits);
+  void startExercise(const ui::ExerciseRequest& request);
   void stopExercise();
   void submit(const FilterConfig& config);
   void stopVirtualDevice();
@@ -104,7 +106,7 @@ class ViewerSession {
   RecorderHooks recorder_;
   std::unique_ptr<pipeline::Pipeline> pipeline_;
   pipeline::SourceFactory factory_;
-  SourceRequest source_{};
+  ui::SourceRequest source_{};
   std::uint64_t connects_ = 0;
   std::shared_ptr<pipeline::ReplayControl> replay_control_ = std::make_shared<pipeline::ReplayControl>();
   // The simulator's person, cued from the wizard's step in views().
@@ -131,8 +133,8 @@ class ViewerSession {
   };
   std::shared_ptr<ExerciseSlot> exercise_slot_ = std::make_shared<ExerciseSlot>();
   std::shared_ptr<exercise::SharedExerciseSession> exercise_;  // the running or last session
-  ExercisePhase exercise_phase_ = ExercisePhase::kIdle;
-  ExerciseRequest exercise_request_;
+  ui::ExercisePhase exercise_phase_ = ui::ExercisePhase::kIdle;
+  ui::ExerciseRequest exercise_request_;
   std::uint64_t exercise_sessions_ = 0;
   std::string exercise_report_dir_;   // the running session's report folder ("" = none)
   std::string exercise_written_dir_;  // where the last report was written
@@ -148,10 +150,10 @@ class ViewerSession {
 
   std::vector<std::string> ports_;
   std::vector<pipeline::FilterDiagnosticsSample> diagnostics_;
-  MagTrustMonitor mag_trust_;  // the heading badge's and the Device tab's magnetometer readout
-  PanelViews views_;
-  PanelStates panel_states_;
+  ui::MagTrustMonitor mag_trust_;  // the heading badge's and the Device tab's magnetometer readout
+  ui::PanelViews views_;
+  ui::PanelStates panel_states_;
   std::string device_error_, filter_status_, calibration_status_, recording_status_;
 };
 
-}  // namespace armtracker::ui
+}  // namespace armtracker::viewer

@@ -14,13 +14,13 @@
 #include "armtracker/exercise/shared_session.hpp"
 #include "armtracker/sim/sensor_model.hpp"
 #include "armtracker/ui/patient_view.hpp"
-#include "armtracker/ui/viewer_session.hpp"
+#include "armtracker/viewer/viewer_session.hpp"
 
 namespace armtracker {
 namespace {
 
 std::filesystem::path exerciseRecording() {
-  const std::filesystem::path file = std::filesystem::path(ARMTRACKER_BINARY_DIR) / "ui-test-exercise-rec.csv";
+  const std::filesystem::path file = std::filesystem::path(ARMTRACKER_BINARY_DIR) / "viewer-test-exercise-rec.csv";
   sim::MotionSpec motion;
   motion.motion = sim::Motion::kReachForward;
   motion.duration_s = 20.0;
@@ -51,7 +51,7 @@ pipeline::PipelineParams leftArm() {
   return p;
 }
 
-const ui::ExerciseView& applyAndView(ui::ViewerSession& session, const ui::PanelEdits& edits) {
+const ui::ExerciseView& applyAndView(viewer::ViewerSession& session, const ui::PanelEdits& edits) {
   session.apply(edits);
   return session.views().exercise;
 }
@@ -60,8 +60,8 @@ const ui::ExerciseView& applyAndView(ui::ViewerSession& session, const ui::Panel
 
 TEST_CASE("exercise tab: Start runs the chosen exercise on the tracked arm, Pause holds its clock, Stop writes the report") {
   const auto file = exerciseRecording();
-  const auto reports = freshDir("ui-test-exercise-reports");
-  ui::ViewerSession session(leftArm(), pipeline::SimulatorSourceParams{});
+  const auto reports = freshDir("viewer-test-exercise-reports");
+  viewer::ViewerSession session(leftArm(), pipeline::SimulatorSourceParams{});
   const std::filesystem::path history_file = reports / "history.sqlite";
   session.setHistoryFile(history_file);
   session.connect({ui::SourceKind::kReplay, file.string()}, true);
@@ -154,7 +154,7 @@ TEST_CASE("exercise tab: Start runs the chosen exercise on the tracked arm, Paus
 }
 
 TEST_CASE("exercise tab: a report folder that cannot be made is said at once in the status and nothing starts") {
-  ui::ViewerSession session(pipeline::PipelineParams{}, pipeline::SimulatorSourceParams{});
+  viewer::ViewerSession session(pipeline::PipelineParams{}, pipeline::SimulatorSourceParams{});
   ui::ExercisePanelState tab;
   std::snprintf(tab.report_folder, sizeof tab.report_folder, "/proc/no-such-folder/reports");
   ui::PanelEdits start;
@@ -168,7 +168,7 @@ TEST_CASE("exercise tab: a report folder that cannot be made is said at once in 
 
 TEST_CASE("exercise tab: a session ends by itself when its time is up, with no report when the folder is empty") {
   const auto file = exerciseRecording();
-  ui::ViewerSession session(pipeline::PipelineParams{}, pipeline::SimulatorSourceParams{});
+  viewer::ViewerSession session(pipeline::PipelineParams{}, pipeline::SimulatorSourceParams{});
   session.connect({ui::SourceKind::kReplay, file.string()}, true);
   session.setReplaySpeed(8.0);
   ui::ExercisePanelState tab;

@@ -1,4 +1,4 @@
-#include "armtracker/ui/viewer_session.hpp"
+#include "armtracker/viewer/viewer_session.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -16,7 +16,7 @@
 #include "armtracker/pipeline/device_source.hpp"
 #include "armtracker/ui/config_store.hpp"
 
-namespace armtracker::ui {
+namespace armtracker::viewer {
 
 namespace {
 
@@ -86,16 +86,16 @@ void ViewerSession::disconnect() {
   stopVirtualDevice();
 }
 
-pipeline::SourceFactory ViewerSession::factoryFor(const SourceRequest& request) {
+pipeline::SourceFactory ViewerSession::factoryFor(const ui::SourceRequest& request) {
   switch (request.kind) {
-    case SourceKind::kSimulator:
+    case ui::SourceKind::kSimulator:
       return [sim = simulator_, person = person_control_] { return std::make_unique<pipeline::SimulatorSource>(sim, person); };
-    case SourceKind::kSerial: {
+    case ui::SourceKind::kSerial: {
       pipeline::DeviceSourceParams device = request.device;
       device.path = request.path;
       return [device] { return std::make_unique<pipeline::DeviceSource>(device); };
     }
-    case SourceKind::kVirtualDevice: {
+    case ui::SourceKind::kVirtualDevice: {
       // A pty that streams the simulator as link frames (device/virtual_device.hpp), read
       // back through the real serial path: the whole device chain without hardware.
       virtual_device_ = std::make_unique<device::VirtualDevice>();
@@ -115,7 +115,7 @@ pipeline::SourceFactory ViewerSession::factoryFor(const SourceRequest& request) 
       device.path = virtual_device_->linkPath();
       return [device] { return std::make_unique<pipeline::DeviceSource>(device); };
     }
-    case SourceKind::kReplay: {
+    case ui::SourceKind::kReplay: {
       recording_ = io::readArmRecording(request.path);  // throws io::CsvError naming file, line, column
       replay_control_->setPaused(false);
       return [recording = *recording_, name = request.path, control = replay_control_] {
@@ -135,9 +135,9 @@ void ViewerSession::startPipeline() {
   mag_trust_.reset();
 }
 
-void ViewerSession::connect(const SourceRequest& request, bool throw_errors) {
+void ViewerSession::connect(const ui::SourceRequest& request, bool throw_errors) {
   disconnect();
-  if (request.kind != SourceKind::kReplay) recording_.reset();
+  if (request.kind != ui::SourceKind::kReplay) recording_.reset();
   try {
     factory_ = factoryFor(request);
   } catch (const std::exception& e) {
@@ -169,7 +169,7 @@ void ViewerSession::feedWizard() {
   }
 }
 
-const PanelViews& ViewerSession::views() {
+const ui::PanelViews& ViewerSession::views() {
   diagnostics_.clear();
   if (pipeline_) pipeline_->diagnostics(diagnostics_, kPlotSamples);
   feedWizard();
@@ -203,11 +203,11 @@ const PanelViews& ViewerSession::views() {
     }
   }
 
-  CalibrationView& c = views_.calibration;
+  ui::CalibrationView& c = views_.calibration;
   c.wizard = &wizard_;
   c.status = calibration_status_;
   c.simulated_person.clear();
-  if (pipeline_ && source_.kind == SourceKind::kSimulator) {
+  if (pipeline_ && source_.kind == ui::SourceKind::kSimulator) {
     // Settled means settled in the pose of the cue it follows, which lags a new cue by the
     // reaction time: only then is it holding what the wizard asks for now.
     const sim::PersonCue wanted = person_control_->cue(), following = person_control_->following();
@@ -220,7 +220,7 @@ const PanelViews& ViewerSession::views() {
       c.simulated_person = "moving: " + std::string(cue);
     }
   }
-  FilterView& f = views_.filter;
+  ui::FilterView& f = views_.filter;
   f.filter_name = params_.tracking.filter_name;
   f.config = config_;
   f.submitted_version = pipeline_ ? config_version_submitted_ : 0;
@@ -249,18 +249,18 @@ const PanelViews& ViewerSession::views() {
   f.auto_tune_available = recording_.has_value() && !auto_tune_.valid() && params_.tracking.filter_name == "robust";
   f.status = auto_tune_.valid() ? "auto-tuning on the recording..." : filter_status_;
   try {
-    f.presets = listJsonStems(configDirectory() / "presets");
-    c.profiles = listJsonStems(configDirectory() / "profiles");
-  } catch (const ConfigError&) {
+    f.presets = ui::listJsonStems(ui::configDirectory() / "presets");
+    c.profiles = ui::listJsonStems(ui::configDirectory() / "profiles");
+  } catch (const ui::ConfigError&) {
     f.presets.clear();
     c.profiles.clear();
   }
 
-  DeviceView& d = views_.device;
+  ui::DeviceView& d = views_.device;
   d.ports = ports_;
   // A port named on the command line (a virtual device's pty, say) is listed even where the
   // scan of /dev does not find it.
-  if (source_.kind == SourceKind::kSerial && std::find(d.ports.begin(), d.ports.end(), source_.path) == d.ports.end()) {
+  if (source_.kind == ui::SourceKind::kSerial && std::find(d.ports.begin(), d.ports.end(), source_.path) == d.ports.end()) {
     d.ports.insert(d.ports.begin(), source_.path);
   }
   d.running = pipeline_ != nullptr;
@@ -269,7 +269,7 @@ const PanelViews& ViewerSession::views() {
   d.stats = pipeline_ ? pipeline_->stats() : pipeline::PipelineStats{};
   d.error = device_error_;
   mag_trust_.feed(diagnostics_);
-  HeadingView& heading = d.heading;
+  ui::HeadingView& heading = d.heading;
   heading = {};
   heading.mag = mag_trust_.readout();
   if (pipeline_) {
@@ -280,27 +280,27 @@ const PanelViews& ViewerSession::views() {
     heading.last_yaw_reset_t_s = latest.last_yaw_reset_t_s;
   }
 
-  RecordingView& r = views_.recording;
+  ui::RecordingView& r = views_.recording;
   r.recorder_available = recorder_.available();
   r.recording = recording_active_;
   r.file = recording_file_;
   r.recorded_s = recording_active_ && recorder_.recorded_s ? recorder_.recorded_s() : 0.0;
   r.status = recording_status_;
   r.status_is_error = recording_failed_;
-  ExerciseView& x = views_.exercise;
+  ui::ExerciseView& x = views_.exercise;
   x.phase = exercise_phase_;
   x.sessions = exercise_sessions_;
   x.request = exercise_request_;
   x.geometry = params_.tracking.geometry;
   x.status = exercise_status_;
   x.status_is_error = exercise_failed_;
-  x.summary = exercise_phase_ == ExercisePhase::kComplete ? exercise_summary_ : std::nullopt;
-  x.report_dir = exercise_phase_ == ExercisePhase::kComplete ? exercise_written_dir_ : "";
+  x.summary = exercise_phase_ == ui::ExercisePhase::kComplete ? exercise_summary_ : std::nullopt;
+  x.report_dir = exercise_phase_ == ui::ExercisePhase::kComplete ? exercise_written_dir_ : "";
   x.overlay = {};
-  if (exercise_ && exercise_phase_ != ExercisePhase::kIdle) {
+  if (exercise_ && exercise_phase_ != ui::ExercisePhase::kIdle) {
     x.progress = exercise_->progress();
     x.gauges = exercise_->gauges();
-    if (exercise_phase_ != ExercisePhase::kComplete) x.overlay = exercise_->overlay();
+    if (exercise_phase_ != ui::ExercisePhase::kComplete) x.overlay = exercise_->overlay();
   } else {
     x.progress = {};
     x.gauges.clear();
@@ -311,8 +311,8 @@ const PanelViews& ViewerSession::views() {
   x.elapsed_s = std::isfinite(x.progress.t_s) ? x.progress.t_s - x.progress.start_t_s : 0.0;
   x.remaining_s = std::max(0.0, exercise_request_.duration_s - x.elapsed_s);
 
-  if (pipeline_ && source_.kind == SourceKind::kReplay) {
-    r.replay = ReplayView{replay_control_->position_s(), replay_control_->duration_s(), replay_control_->speed(),
+  if (pipeline_ && source_.kind == ui::SourceKind::kReplay) {
+    r.replay = ui::ReplayView{replay_control_->position_s(), replay_control_->duration_s(), replay_control_->speed(),
                               replay_control_->paused()};
   } else {
     r.replay.reset();
@@ -330,21 +330,21 @@ void ViewerSession::submit(const FilterConfig& config) {
   }
 }
 
-void ViewerSession::applyFilterEdits(const FilterEdits& e) {
+void ViewerSession::applyFilterEdits(const ui::FilterEdits& e) {
   if (e.submit) submit(*e.submit);
   if (e.reset_defaults) submit(FilterConfig{});
   try {
     if (e.save_preset) {
-      savePreset(presetPath(*e.save_preset), FilterPreset{params_.tracking.filter_name, config_});
-      filter_status_ = "saved preset " + presetPath(*e.save_preset).string();
+      ui::savePreset(ui::presetPath(*e.save_preset), ui::FilterPreset{params_.tracking.filter_name, config_});
+      filter_status_ = "saved preset " + ui::presetPath(*e.save_preset).string();
     }
     if (e.load_preset) {
-      const FilterPreset preset = loadPreset(presetPath(*e.load_preset), config_);
+      const ui::FilterPreset preset = ui::loadPreset(ui::presetPath(*e.load_preset), config_);
       submit(preset.config);
       filter_status_ = "loaded preset " + *e.load_preset +
                        (preset.filter_name != params_.tracking.filter_name ? " (made for the " + preset.filter_name + " filter)" : "");
     }
-  } catch (const ConfigError& error) {
+  } catch (const ui::ConfigError& error) {
     filter_status_ = error.what();
   }
   if (e.auto_tune && recording_ && !auto_tune_.valid()) {
@@ -358,7 +358,7 @@ void ViewerSession::applyFilterEdits(const FilterEdits& e) {
   }
 }
 
-void ViewerSession::applyCalibrationEdits(const CalibrationEdits& e) {
+void ViewerSession::applyCalibrationEdits(const ui::CalibrationEdits& e) {
   if (e.side) wizard_.setSide(*e.side);
   if (e.measured_segments_m) wizard_.setMeasuredSegments(e.measured_segments_m->first, e.measured_segments_m->second);
   if (e.height_m) wizard_.setSegmentsFromHeight(*e.height_m);
@@ -370,16 +370,16 @@ void ViewerSession::applyCalibrationEdits(const CalibrationEdits& e) {
     if (e.save_profile) {
       calibration::CalibrationProfile profile = wizard_.profile();
       profile.user = *e.save_profile;
-      const auto file = profilePath(profile.user);
-      saveProfile(file, profile);
+      const auto file = ui::profilePath(profile.user);
+      ui::saveProfile(file, profile);
       calibration_status_ = "saved " + file.string();
     }
     if (e.load_profile) {
-      const auto file = profilePath(*e.load_profile);
-      wizard_ = calibration::CalibrationWizard({}, loadProfile(file));
+      const auto file = ui::profilePath(*e.load_profile);
+      wizard_ = calibration::CalibrationWizard({}, ui::loadProfile(file));
       calibration_status_ = "loaded " + file.string();
     }
-  } catch (const ConfigError& error) {
+  } catch (const ui::ConfigError& error) {
     calibration_status_ = error.what();
   }
   if (e.use_profile) {
@@ -395,7 +395,7 @@ void ViewerSession::applyCalibrationEdits(const CalibrationEdits& e) {
     simulator_.geometry = profile.geometry;
     if (pipeline_) {
       pipeline_->stop();
-      if (source_.kind == SourceKind::kSimulator) factory_ = factoryFor(source_);
+      if (source_.kind == ui::SourceKind::kSimulator) factory_ = factoryFor(source_);
       startPipeline();
     }
     char text[256];
@@ -408,7 +408,7 @@ void ViewerSession::applyCalibrationEdits(const CalibrationEdits& e) {
   }
 }
 
-void ViewerSession::applyRecordingEdits(const RecordingEdits& e) {
+void ViewerSession::applyRecordingEdits(const ui::RecordingEdits& e) {
   if (e.start_recording && recorder_.available() && !recording_active_) {
     try {
       recorder_.start(*e.start_recording);
@@ -432,8 +432,8 @@ void ViewerSession::applyRecordingEdits(const RecordingEdits& e) {
   if (e.seek_s) replay_control_->seek(*e.seek_s);
 }
 
-void ViewerSession::startExercise(const ExerciseRequest& request) {
-  ExerciseRequest r = request;
+void ViewerSession::startExercise(const ui::ExerciseRequest& request) {
+  ui::ExerciseRequest r = request;
   r.config.geometry = params_.tracking.geometry;  // the arm being tracked
   std::shared_ptr<exercise::SharedExerciseSession> session;
   std::string report_dir;
@@ -473,13 +473,13 @@ void ViewerSession::startExercise(const ExerciseRequest& request) {
   exercise_report_dir_ = report_dir;
   exercise_written_dir_.clear();
   exercise_summary_.reset();
-  exercise_phase_ = ExercisePhase::kRunning;
+  exercise_phase_ = ui::ExercisePhase::kRunning;
   ++exercise_sessions_;
   exercise_failed_ = false;
   exercise_status_ = std::string("running ") + exercise::exerciseKindName(r.config.kind) + " level " +
                      std::to_string(r.config.level) + (report_dir.empty() ? ", no report" : ", report to " + report_dir);
   // The tab shows what runs, whoever started it (the tab, or view --exercise).
-  ExercisePanelState& tab = panel_states_.exercise;
+  ui::ExercisePanelState& tab = panel_states_.exercise;
   tab.kind = static_cast<int>(r.config.kind);
   tab.level = r.config.level - 1;
   tab.movement = static_cast<int>(r.config.movement);
@@ -491,14 +491,14 @@ void ViewerSession::startExercise(const ExerciseRequest& request) {
 }
 
 void ViewerSession::stopExercise() {
-  if (!exercise_ || (exercise_phase_ != ExercisePhase::kRunning && exercise_phase_ != ExercisePhase::kPaused)) return;
+  if (!exercise_ || (exercise_phase_ != ui::ExercisePhase::kRunning && exercise_phase_ != ui::ExercisePhase::kPaused)) return;
   {
     const std::lock_guard<std::mutex> lock(exercise_slot_->mutex);
     exercise_slot_->session.reset();  // the worker scores no more
   }
   const exercise::ExerciseSession scored = exercise_->snapshot();
   exercise_summary_ = scored.summary();
-  exercise_phase_ = ExercisePhase::kComplete;
+  exercise_phase_ = ui::ExercisePhase::kComplete;
   exercise_failed_ = false;
   char text[128];
   std::snprintf(text, sizeof text, "complete: score %d / %d, %d samples", exercise_->progress().score, exercise_->progress().max_score,
@@ -564,23 +564,23 @@ void ViewerSession::refreshHistory() {
   }
 }
 
-void ViewerSession::applyExerciseEdits(const ExerciseEdits& e) {
+void ViewerSession::applyExerciseEdits(const ui::ExerciseEdits& e) {
   if (e.stop) stopExercise();
-  if (e.paused && exercise_ && exercise_phase_ != ExercisePhase::kComplete && exercise_phase_ != ExercisePhase::kIdle) {
+  if (e.paused && exercise_ && exercise_phase_ != ui::ExercisePhase::kComplete && exercise_phase_ != ui::ExercisePhase::kIdle) {
     exercise_->setPaused(*e.paused);
-    exercise_phase_ = *e.paused ? ExercisePhase::kPaused : ExercisePhase::kRunning;
+    exercise_phase_ = *e.paused ? ui::ExercisePhase::kPaused : ui::ExercisePhase::kRunning;
   }
-  if (e.dismiss && exercise_phase_ == ExercisePhase::kComplete) exercise_phase_ = ExercisePhase::kIdle;
-  if (e.start && exercise_phase_ != ExercisePhase::kRunning && exercise_phase_ != ExercisePhase::kPaused) startExercise(*e.start);
+  if (e.dismiss && exercise_phase_ == ui::ExercisePhase::kComplete) exercise_phase_ = ui::ExercisePhase::kIdle;
+  if (e.start && exercise_phase_ != ui::ExercisePhase::kRunning && exercise_phase_ != ui::ExercisePhase::kPaused) startExercise(*e.start);
   // Time up, or every reach target done: the session ends by itself.
-  if (exercise_phase_ == ExercisePhase::kRunning) {
+  if (exercise_phase_ == ui::ExercisePhase::kRunning) {
     const exercise::ExerciseProgress p = exercise_->progress();
     const double elapsed_s = std::isfinite(p.t_s) ? p.t_s - p.start_t_s : 0.0;
     if (p.finished || elapsed_s >= exercise_request_.duration_s) stopExercise();
   }
 }
 
-void ViewerSession::apply(const PanelEdits& edits) {
+void ViewerSession::apply(const ui::PanelEdits& edits) {
   applyExerciseEdits(edits.exercise);
   applyFilterEdits(edits.filter);
   applyCalibrationEdits(edits.calibration);
@@ -591,4 +591,4 @@ void ViewerSession::apply(const PanelEdits& edits) {
   if (edits.device.connect) connect(*edits.device.connect);
 }
 
-}  // namespace armtracker::ui
+}  // namespace armtracker::viewer

@@ -10,14 +10,14 @@
 
 #include "armtracker/sim/sensor_model.hpp"
 #include "armtracker/ui/config_store.hpp"
-#include "armtracker/ui/viewer_session.hpp"
+#include "armtracker/viewer/viewer_session.hpp"
 
 namespace armtracker {
 
 namespace {
 
 std::filesystem::path writeRecording() {
-  const std::filesystem::path file = std::filesystem::path(ARMTRACKER_BINARY_DIR) / "ui-test-session-rec.csv";
+  const std::filesystem::path file = std::filesystem::path(ARMTRACKER_BINARY_DIR) / "viewer-test-session-rec.csv";
   sim::MotionSpec motion;
   motion.duration_s = 10.0;
   motion.seed = 5;
@@ -37,7 +37,7 @@ bool waitFor(Done&& done) {
 
 TEST_CASE("session: replay controls, live tuning and truth errors reach the pipeline and come back in the views") {
   const auto file = writeRecording();
-  ui::ViewerSession session(pipeline::PipelineParams{}, pipeline::SimulatorSourceParams{});
+  viewer::ViewerSession session(pipeline::PipelineParams{}, pipeline::SimulatorSourceParams{});
   session.connect({ui::SourceKind::kReplay, file.string()}, true);
   REQUIRE(session.connected());
   REQUIRE(waitFor([&] { return session.pipeline().latest().sample_counter > 400; }));
@@ -102,20 +102,20 @@ TEST_CASE("session: replay controls, live tuning and truth errors reach the pipe
 }
 
 TEST_CASE("session: presets and profiles saved and loaded through the panels' edits, the recorder hook") {
-  const std::filesystem::path dir = std::filesystem::path(ARMTRACKER_BINARY_DIR) / "ui-test-session-config";
+  const std::filesystem::path dir = std::filesystem::path(ARMTRACKER_BINARY_DIR) / "viewer-test-session-config";
   std::filesystem::remove_all(dir);
   const char* old_xdg = std::getenv("XDG_CONFIG_HOME");
   const std::string saved_xdg = old_xdg ? old_xdg : "";
   ::setenv("XDG_CONFIG_HOME", dir.c_str(), 1);
   std::string started;
   int stops = 0;
-  ui::RecorderHooks hooks;
+  viewer::RecorderHooks hooks;
   hooks.start = [&](const std::string& f) { started = f; };
   hooks.stop = [&] {
     ++stops;
-    return ui::RecordingResult{true, "wrote 3 rows to take1.csv"};
+    return viewer::RecordingResult{true, "wrote 3 rows to take1.csv"};
   };
-  ui::ViewerSession session(pipeline::PipelineParams{}, pipeline::SimulatorSourceParams{}, hooks);
+  viewer::ViewerSession session(pipeline::PipelineParams{}, pipeline::SimulatorSourceParams{}, hooks);
 
   ui::PanelEdits tune;
   FilterConfig config;
@@ -165,7 +165,7 @@ TEST_CASE("session: presets and profiles saved and loaded through the panels' ed
 }
 
 TEST_CASE("session: using a left-arm profile tracks (and, on the simulator, simulates) the left arm") {
-  ui::ViewerSession session(pipeline::PipelineParams{}, pipeline::SimulatorSourceParams{});
+  viewer::ViewerSession session(pipeline::PipelineParams{}, pipeline::SimulatorSourceParams{});
   session.connect({ui::SourceKind::kSimulator, {}}, true);
   REQUIRE(session.connected());
   CHECK(session.geometry().side == ArmSide::kRight);
@@ -187,7 +187,7 @@ TEST_CASE("session: the wizard starts from the arm on the command line (--side l
   pipeline::PipelineParams params;
   params.tracking.geometry.side = ArmSide::kLeft;
   params.tracking.geometry.upper_arm_length_m = 0.33;
-  ui::ViewerSession session(params, pipeline::SimulatorSourceParams{});
+  viewer::ViewerSession session(params, pipeline::SimulatorSourceParams{});
   const calibration::CalibrationWizard* wizard = session.views().calibration.wizard;
   REQUIRE(wizard != nullptr);
   CHECK(wizard->profile().geometry.side == ArmSide::kLeft);
@@ -198,7 +198,7 @@ TEST_CASE("session: on the simulator the errors vs truth are the filter's real o
   pipeline::SimulatorSourceParams sim;
   sim.motion.seed = 4;
   sim.speed = 10.0;  // 1000 samples per wall second
-  ui::ViewerSession session(pipeline::PipelineParams{}, sim);
+  viewer::ViewerSession session(pipeline::PipelineParams{}, sim);
   session.connect({ui::SourceKind::kSimulator, {}}, true);
   REQUIRE(session.connected());
   // 15-25 s of source time: tracking since the 5 s T-pose, in the first loop (30 s).
@@ -241,12 +241,12 @@ TEST_CASE("session: on the simulator the errors vs truth are the filter's real o
 }
 
 TEST_CASE("session: a recording that cannot be started is an error at once, in red, a failed stop says so") {
-  ui::RecorderHooks hooks;
+  viewer::RecorderHooks hooks;
   hooks.start = [](const std::string& f) {
     if (f.find("missing/") != std::string::npos) throw std::runtime_error("cannot open for writing '" + f + "': No such file or directory");
   };
-  hooks.stop = [] { return ui::RecordingResult{false, "recording ok.csv failed: cannot write 'ok.csv': No space left on device"}; };
-  ui::ViewerSession session(pipeline::PipelineParams{}, pipeline::SimulatorSourceParams{}, hooks);
+  hooks.stop = [] { return viewer::RecordingResult{false, "recording ok.csv failed: cannot write 'ok.csv': No space left on device"}; };
+  viewer::ViewerSession session(pipeline::PipelineParams{}, pipeline::SimulatorSourceParams{}, hooks);
   ui::PanelEdits bad;
   bad.recording.start_recording = "missing/take.csv";
   session.apply(bad);
@@ -267,7 +267,7 @@ TEST_CASE("session: a recording that cannot be started is an error at once, in r
 }
 
 TEST_CASE("session: the virtual device as a UM7 connected directly, the device view shows its setup and health") {
-  ui::ViewerSession session(pipeline::PipelineParams{}, pipeline::SimulatorSourceParams{});
+  viewer::ViewerSession session(pipeline::PipelineParams{}, pipeline::SimulatorSourceParams{});
   ui::SourceRequest request{ui::SourceKind::kVirtualDevice, {}};
   request.device.protocol = device::WireProtocol::kUm7;
   session.connect(request, true);
