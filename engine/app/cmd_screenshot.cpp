@@ -51,7 +51,7 @@ gfx::Image8 withPanels(const gfx::RenderTarget& view, int width, int height, con
     layer.beginFrame(width, height, 1.0 / 60.0);
     ui::PanelEdits edits;  // nobody clicks in a screenshot
     ui::drawPanels(views, edits, states, width, height);
-    placeView(view, frame);
+    placeView(view, &frame, width, height);
     layer.endFrame();
   }
   return frame.readPixels();

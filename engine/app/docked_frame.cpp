@@ -20,14 +20,9 @@ void fitViewTarget(std::unique_ptr<gfx::RenderTarget>& target, int width, int he
   }
 }
 
-void placeView(const gfx::RenderTarget& view, const gfx::RenderTarget& frame) {
-  glBindFramebuffer(GL_FRAMEBUFFER, frame.resolvedFramebuffer());
-  glViewport(0, 0, frame.width(), frame.height());
-  glDisable(GL_SCISSOR_TEST);
-  glClearColor(0.06f, 0.06f, 0.06f, 1.0f);  // the panels' background, under their column
-  glClear(GL_COLOR_BUFFER_BIT);
-  view.blitTo(frame.resolvedFramebuffer(), view.width(), view.height());
-  glBindFramebuffer(GL_FRAMEBUFFER, frame.resolvedFramebuffer());
+void placeView(const gfx::RenderTarget& view, const gfx::RenderTarget* frame, int width, int height) {
+  // ImGui's dark style's window background (sRGB), under the panels' column.
+  gfx::composeView(view, frame, width, height, glm::vec3(0.06f));
 }
 
 }  // namespace armtracker::cli

@@ -18,8 +18,9 @@ DockedLayout dockedLayout(bool panels, const ui::PanelLayout& layout, int frameb
                           int window_height);
 // The 3-D view's target at this size (4× MSAA), remade only when the size changed.
 void fitViewTarget(std::unique_ptr<gfx::RenderTarget>& target, int width, int height);
-// Headless: the view's resolved image at the left of `frame`'s resolved image, which is left
-// bound (with its viewport) for the UI; frame.readPixels() then reads the whole frame.
-void placeView(const gfx::RenderTarget& view, const gfx::RenderTarget& frame);
+// The view's resolved image at the left of the frame, the panels' background beside it, and
+// the frame left bound for the UI: headless `frame`'s resolved image (frame.readPixels() then
+// reads the whole frame), or with nullptr the window's framebuffer, width × height pixels.
+void placeView(const gfx::RenderTarget& view, const gfx::RenderTarget* frame, int width, int height);
 
 }  // namespace armtracker::cli

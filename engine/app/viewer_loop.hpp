@@ -1,9 +1,10 @@
 #pragma once
-// The viewer's frame loop, one order for the window and the headless path (docs/conventions.md,
-// "Panels and the frame loop"):
-// input → newest tracker state → pose → scene → UI → present, then the panels' edits are
-// applied (between frames). The pipeline's worker produces states on its own thread; a frame
-// only reads the newest one, the history ring and the diagnostics ring.
+// The viewer's two loops over one frame (viewer_frame.hpp; docs/conventions.md, "Panels and
+// the frame loop"): input → the frame (newest tracker state → pose → scene → UI) → present,
+// then the panels' edits are applied (between frames). The window's loop takes the mouse and
+// keys and swaps; the headless one has no input and captures frames onto a contact sheet. The
+// pipeline's worker produces states on its own thread; a frame only reads the newest one, the
+// history ring and the diagnostics ring.
 #include <memory>
 #include <string>
 
@@ -19,8 +20,8 @@ struct ViewerRun {
   std::string sheet_file = "armtracker-view.png";
   bool panels = true;           // draw the ImGui panels (window: P toggles them)
 };
-// The exercise (ViewerSession: the Exercise tab or view --exercise) is drawn by both loops
-// alike: its targets, guide and path in the scene, the patient's view (ui/patient_view.hpp)
+// The exercise (ViewerSession: the Exercise tab or view --exercise) is drawn by the frame in
+// both loops alike: its targets, guide and path in the scene, the patient's view (ui/patient_view.hpp)
 // over the 3-D view; a newly started session hides the panels (P shows them again).
 
 // Frame timing measured over a run (printed at the end, and what the benchmark reports).

@@ -129,4 +129,7 @@ std::string HeadlessContext::renderer() const {
   return std::string(renderer ? renderer : "?") + ", OpenGL " + (version ? version : "?");
 }
 
+void HeadlessContext::submit() const { glFlush(); }
+void HeadlessContext::finish() const { glFinish(); }
+
 }  // namespace armtracker::gfx

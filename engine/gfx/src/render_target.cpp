@@ -98,4 +98,19 @@ Image8 RenderTarget::readPixels() const {
   return image;
 }
 
+void composeView(const RenderTarget& view, const RenderTarget* frame, int width, int height,
+                 const glm::vec3& background_srgb) {
+  const GLuint framebuffer = frame ? frame->resolvedFramebuffer() : 0;
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glViewport(0, 0, width, height);
+  glDisable(GL_SCISSOR_TEST);
+  // Off, so that the clear writes the sRGB colour as it is and the blit copies sRGB bytes
+  // unconverted (a window's framebuffer may be sRGB-capable).
+  glDisable(GL_FRAMEBUFFER_SRGB);
+  glClearColor(background_srgb.r, background_srgb.g, background_srgb.b, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  view.blitTo(framebuffer, view.width(), view.height());
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+}
+
 }  // namespace armtracker::gfx

@@ -15,6 +15,27 @@ std::string glfwLastError() {
   return code == GLFW_NO_ERROR ? "no GLFW error reported" : (description ? description : "GLFW error " + std::to_string(code));
 }
 
+Key fromGlfw(int key) {
+  switch (key) {
+    case GLFW_KEY_ESCAPE: return Key::kEscape;
+    case GLFW_KEY_0: return Key::k0;
+    case GLFW_KEY_1: return Key::k1;
+    case GLFW_KEY_2: return Key::k2;
+    case GLFW_KEY_3: return Key::k3;
+    case GLFW_KEY_4: return Key::k4;
+    case GLFW_KEY_G: return Key::kG;
+    case GLFW_KEY_P: return Key::kP;
+    case GLFW_KEY_T: return Key::kT;
+    case GLFW_KEY_Y: return Key::kY;
+    case GLFW_KEY_EQUAL: return Key::kEqual;
+    case GLFW_KEY_MINUS: return Key::kMinus;
+    case GLFW_KEY_KP_0: return Key::kKeypad0;
+    case GLFW_KEY_KP_ADD: return Key::kKeypadAdd;
+    case GLFW_KEY_KP_SUBTRACT: return Key::kKeypadSubtract;
+    default: return Key::kOther;
+  }
+}
+
 struct ScrollAccumulator {
   double y = 0.0;
   std::vector<KeyPress> keys;
@@ -50,7 +71,7 @@ Window::Window(int width, int height, const std::string& title) {
   });
   glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) {
     if (action != GLFW_PRESS) return;
-    static_cast<ScrollAccumulator*>(glfwGetWindowUserPointer(w))->keys.push_back({key, (mods & GLFW_MOD_CONTROL) != 0});
+    static_cast<ScrollAccumulator*>(glfwGetWindowUserPointer(w))->keys.push_back({fromGlfw(key), (mods & GLFW_MOD_CONTROL) != 0});
   });
 }
 
@@ -64,6 +85,7 @@ bool Window::shouldClose() const { return glfwWindowShouldClose(window_); }
 void Window::requestClose() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 void Window::swapBuffers() { glfwSwapBuffers(window_); }
 void Window::framebufferSize(int& width, int& height) const { glfwGetFramebufferSize(window_, &width, &height); }
+void Window::windowSize(int& width, int& height) const { glfwGetWindowSize(window_, &width, &height); }
 
 WindowInput Window::poll() {
   auto* accumulator = static_cast<ScrollAccumulator*>(glfwGetWindowUserPointer(window_));

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "armtracker/gfx/gl.hpp"
+#include "armtracker/gfx/window.hpp"
 
 namespace armtracker::ui {
 
@@ -41,10 +42,10 @@ ImGuiLayer::ImGuiLayer() {
   ImGui_ImplOpenGL3_Init("#version 330");
 }
 
-ImGuiLayer::ImGuiLayer(GLFWwindow* window) : window_(true) {
+ImGuiLayer::ImGuiLayer(const gfx::Window& window) : window_(true) {
   createContext();
   base_style_ = ImGui::GetStyle();
-  ImGui_ImplGlfw_InitForOpenGL(window, /*install_callbacks=*/true);
+  ImGui_ImplGlfw_InitForOpenGL(window.handle(), /*install_callbacks=*/true);
   ImGui_ImplOpenGL3_Init("#version 330");
 }
 

@@ -16,6 +16,10 @@ class HeadlessContext {
   // "EGL device (…)" or "EGL surfaceless"; and GL_RENDERER / GL_VERSION, for logs.
   const std::string& platform() const { return platform_; }
   std::string renderer() const;
+  // A frame with no swap: submit() hands the queued commands to the driver (the moment a
+  // window's swap would), finish() waits until they have run (a frame's time ends there).
+  void submit() const;
+  void finish() const;
 
  private:
   void* display_ = nullptr;  // EGLDisplay

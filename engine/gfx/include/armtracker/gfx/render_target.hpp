@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "armtracker/gfx/gl_handles.hpp"
 
 namespace armtracker::gfx {
@@ -50,5 +52,11 @@ class RenderTarget {
   GlFramebuffer resolve_fbo_;
   GlTexture resolve_color_;
 };
+
+// A frame for a UI drawn over it: `frame` (nullptr: the window's default framebuffer, width ×
+// height pixels) cleared to `background_srgb` (written as it is), `view`'s resolved image at
+// its left, and `frame` left bound with its viewport, so the UI layer draws into it next.
+void composeView(const RenderTarget& view, const RenderTarget* frame, int width, int height,
+                 const glm::vec3& background_srgb);
 
 }  // namespace armtracker::gfx

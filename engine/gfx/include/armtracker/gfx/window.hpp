@@ -1,7 +1,8 @@
 #pragma once
 // A desktop window with an OpenGL 3.3 core context (GLFW; under X11, so Xvfb works too).
 // Input is collected into a plain struct per frame so the frame loop, not callbacks, decides
-// what it means (orbit, pan, zoom, presets).
+// what it means (orbit, pan, zoom, presets); keys arrive as this project's Key, so GLFW's codes
+// stay in here.
 #include <string>
 #include <vector>
 
@@ -9,8 +10,18 @@ struct GLFWwindow;
 
 namespace armtracker::gfx {
 
+// The keys the viewer acts on (docs/viewer.md, "The window"); any other is kOther.
+enum class Key {
+  kOther,
+  kEscape,
+  k0, k1, k2, k3, k4,
+  kG, kP, kT, kY,
+  kEqual, kMinus,                           // the main keyboard's = (+ with Shift) and -
+  kKeypad0, kKeypadAdd, kKeypadSubtract,
+};
+
 struct KeyPress {
-  int key = 0;        // a GLFW key code
+  Key key = Key::kOther;
   bool ctrl = false;  // with Control held
 };
 
@@ -35,7 +46,9 @@ class Window {
   WindowInput poll();
   void swapBuffers();
   void framebufferSize(int& width, int& height) const;
-  GLFWwindow* handle() const { return window_; }
+  // In window coordinates (what ImGui lays out in), which differ from pixels on a HiDPI screen.
+  void windowSize(int& width, int& height) const;
+  GLFWwindow* handle() const { return window_; }  // for ImGui's GLFW backend (ui::ImGuiLayer)
   // Whether a window can be opened at all (a display is reachable), without opening one.
   static bool displayAvailable();
 

@@ -10,7 +10,9 @@
 // stderr).
 #include <imgui.h>
 
-struct GLFWwindow;
+namespace armtracker::gfx {
+class Window;
+}
 
 namespace armtracker::ui {
 
@@ -23,7 +25,7 @@ ImFont* displayFont();
 class ImGuiLayer {
  public:
   ImGuiLayer();                             // headless
-  explicit ImGuiLayer(GLFWwindow* window);  // a window: input through GLFW's callbacks
+  explicit ImGuiLayer(const gfx::Window& window);  // a window: input through GLFW's callbacks
   ~ImGuiLayer();
   ImGuiLayer(const ImGuiLayer&) = delete;
   ImGuiLayer& operator=(const ImGuiLayer&) = delete;
