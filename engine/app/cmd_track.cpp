@@ -170,7 +170,7 @@ void addTrack(CLI::App& app, Commands& commands) {
   command->footer(
       "Writes t,q_w,q_x,q_y,q_z,elbow_deg,elbow_x,elbow_y,elbow_z,wrist_x,wrist_y,wrist_z: metres,\n"
       "shoulder at the origin, in the paper's frame G (--init tpose: the arm's frame in the initial\n"
-      "still T-pose; its first 2.5 s calibrate the IMU's tilt on the arm, and with --lever-arm on the\n"
+      "still T-pose; its first 2 s calibrate the IMU's tilt on the arm, and with --lever-arm on the\n"
       "accelerometer's lever arm over the whole recording its turn about the vertical, as far as the\n"
       "motion shows it) or ENU (--init accmag). The elbow angle is elbow_deg when the recording has\n"
       "it, else pot_raw with the potentiometer calibration. The recording's yaw resets ('# yaw_reset\n"

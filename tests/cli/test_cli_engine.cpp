@@ -208,7 +208,7 @@ TEST_CASE("view --vmc sends the drawn model's bones at --vmc-rate, with the trac
     }
   });
   TempDir dir;
-  // 4 s: the simulator's T-pose window (2.5 s) and then tracking.
+  // 4 s: the simulator's T-pose window (2 s) and then tracking.
   const auto r = run("view --headless --no-panels --seconds 4 --frames 1 --size 160x90 --no-udp --out " + (dir / "s.png").string() +
                      " --vmc 127.0.0.1:" + std::to_string(receiver.port()) + " --vmc-mode normalised --vmc-rate 30");
   done.store(true);

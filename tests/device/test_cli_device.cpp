@@ -49,7 +49,7 @@ TEST_CASE("cli: track --device records live from virtual-device, with corruption
   CHECK(track.status == 0);
   CHECK(track.output.find("reconnects 1") != std::string::npos);
   CHECK(track.output.find("CRC failures 0,") == std::string::npos);
-  // 12 s at 100 Hz, minus the 2.5 s T-pose window, the unplugged second and ~29 % corrupted
+  // 12 s at 100 Hz, minus the 2 s T-pose window, the unplugged second and ~29 % corrupted
   // frames: well over 400 rows.
   CHECK(countLines(dir / "arm.csv") > 400);
   std::ifstream csv(dir / "arm.csv");

@@ -87,8 +87,8 @@ TEST_CASE("LiveArmTracker gives trackRecording's states once the T-pose window i
     worst_m = std::max(worst_m, (s.wrist_G_m - batch.wrist_G_m[i]).norm());
     CHECK(s.elbow_rad == batch.elbow_rad[i]);
   }
-  // The window is 2.5 s at 100 Hz: samples 0..249 are initialising, 250 (t = 2.5 s) fixes G.
-  CHECK(initialising == 250);
+  // The window is 2 s at 100 Hz: samples 0..199 are initialising, 200 (t = 2 s) fixes G.
+  CHECK(initialising == 200);
   // Same operations in the same order: only the last bits may differ (angleBetween's acos).
   CHECK(worst_rad < 1e-7);
   CHECK(worst_m < 1e-12);
@@ -98,6 +98,42 @@ TEST_CASE("LiveArmTracker gives trackRecording's states once the T-pose window i
   ArmState last;
   for (std::size_t i = 0; i < recording.samples.size(); ++i) last = live.update(rawFromRecording(recording, i));
   CHECK(so3::angleBetween(last.q_G_from_upperarm, batch.q_G_from_upperarm.back()) < 1e-7);
+}
+
+TEST_CASE("a live run joined 1 s into the 3 s T-pose finds it, and its elbow is within 2 mm of tracking the whole recording") {
+  // The case of a tracker streaming while the viewer connects late: shoulder abduction, seed 2,
+  // 30 s. Live sees the samples from 1 s on: 2 s of T-pose, just the window. Batch tracks the
+  // whole recording as `armtracker track` does, hindsight included.
+  sim::MotionSpec spec;
+  spec.motion = sim::Motion::kShoulderAbduction;
+  spec.duration_s = 30.0;
+  spec.seed = 2;
+  const io::ArmRecording recording =
+      sim::toRecording(sim::simulate(sim::ArmTrajectory(spec), sim::SensorModelParams{}, ArmGeometry{}, spec.duration_s, spec.seed));
+  const ArmTrackingParams params;
+  const ArmTrack batch = trackRecording(recording, params);
+  LiveArmTracker live(params);
+  std::size_t first = 0;
+  while (recording.samples[first].t_s < 1.0) ++first;
+  double sum_m = 0.0, worst_m = 0.0;
+  std::size_t tracked = 0;
+  double reference_t_s = -1.0;
+  for (std::size_t i = first; i < recording.samples.size(); ++i) {
+    const ArmState s = live.update(rawFromRecording(recording, i));
+    if (s.status != TrackingStatus::kTracking) continue;
+    if (reference_t_s < 0.0) reference_t_s = s.t_s;
+    const double d = (s.elbow_G_m - batch.elbow_G_m[i]).norm();
+    sum_m += d;
+    worst_m = std::max(worst_m, d);
+    ++tracked;
+  }
+  REQUIRE(tracked > 2500);
+  const double mean_m = sum_m / static_cast<double>(tracked);
+  MESSAGE("late join: G at " << reference_t_s << " s, elbow vs batch mean " << mean_m * 1e3 << " mm, worst "
+                             << worst_m * 1e3 << " mm");
+  CHECK(reference_t_s <= 3.05);  // the T-pose's own window, not a later one
+  CHECK(mean_m < 2e-3);
+  CHECK(worst_m < 6e-3);
 }
 
 TEST_CASE("LiveArmTracker with accmag init tracks from the first sample, in ENU") {
@@ -124,7 +160,7 @@ io::ArmRecording viaPoseRecording(std::vector<sim::ViaPose> via, double seconds,
 
 // 4 s of arm motion (a forward swing up and down and out), the still T-pose from 4 s to 8 s,
 // then a forward flexion to 97° held from 9.5 s to 11 s: the clinic's case, where a G taken from
-// the first 2.5 s read that reach as about 0°.
+// the first 2 s read that reach as about 0°.
 io::ArmRecording motionThenTPose(unsigned seed) {
   const sim::JointPose tpose{0.0, 90.0 * kDeg, 0.0, 5.0 * kDeg};
   const sim::JointPose reach{90.0 * kDeg, 97.0 * kDeg, 0.0, 5.0 * kDeg};
@@ -145,12 +181,12 @@ TEST_CASE("after a moving start, live and batch take G from the still T-pose at 
   ArmTrackingParams params;
   params.hindsight = false;  // the live tracker's pass alone, as live
   const ArmTrack batch = trackRecording(recording, params);
-  // The T-pose is reached at rest at 4 s, so the first still window ends near 6.5 s: up to
+  // The T-pose is reached at rest at 4 s, so the first still window ends near 6 s: up to
   // 0.3 s sooner, as the minimum-jerk approach's last tenths move less than the tremor limits
-  // allow, and never before the swing's end at 2.6 s + 2.5 s.
+  // allow, and never before the swing's end at 2.6 s + 2 s.
   const double reference_t_s = batch.t_s[batch.reference_index];
-  CHECK(reference_t_s >= 6.2);
-  CHECK(reference_t_s <= 6.8);
+  CHECK(reference_t_s >= 5.7);
+  CHECK(reference_t_s <= 6.3);
 
   LiveArmTracker live(params);
   std::size_t moving = 0;

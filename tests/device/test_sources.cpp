@@ -253,7 +253,7 @@ TEST_CASE("Pipeline over a replay gives trackRecording's states, and a looping r
     ++tracked;
     CHECK(so3::angleBetween(states[i].q_G_from_upperarm, batch.q_G_from_upperarm[i]) < 1e-7);
   }
-  CHECK(tracked == states.size() - 250);
+  CHECK(tracked == states.size() - 200);  // the 2 s T-pose window at 100 Hz
 
   // Looping: the second pass starts a new T-pose window (initialising again).
   states.clear();

@@ -1,6 +1,6 @@
 #pragma once
 // Simulated recordings with known truth for the exercise tests, and the session run over the
-// tracked arm or over the truth (both skip the 2.5 s T-pose window, as `armtracker exercise` does).
+// tracked arm or over the truth (both skip the 2 s T-pose window, as `armtracker exercise` does).
 #include <vector>
 
 #include "armtracker/exercise/session.hpp"
@@ -28,7 +28,7 @@ inline SimRun simulateMotion(sim::Motion motion, double duration_s, unsigned see
   return {trajectory, recording, duration_s};
 }
 
-inline constexpr double kTposeWindowS = 2.5;  // ArmTrackingParams::tpose_alignment_s's default
+inline constexpr double kTposeWindowS = 2.0;  // ArmTrackingParams::tpose_alignment_s's default
 
 inline exercise::ExerciseSession runTracked(const io::ArmRecording& recording, const exercise::ExerciseConfig& config) {
   const ArmTrack track = trackRecording(recording, ArmTrackingParams{});

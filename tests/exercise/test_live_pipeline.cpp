@@ -39,7 +39,7 @@ TEST_CASE("live pipeline: a session fed per published state matches the headless
 
   const ex::ExerciseSummary headless = armtracker::test::runTracked(run.recording, config).summary();
   const ex::ExerciseSummary streamed = live_session.snapshot().summary();
-  // The pipeline's T-pose window ends on the same 2.5 s as the headless skip: ±1 sample.
+  // The pipeline's T-pose window ends on the same 2 s as the headless skip: ±1 sample.
   CHECK(std::abs(streamed.samples - headless.samples) <= 1);
   CHECK(streamed.repetitions == headless.repetitions);
   CHECK(streamed.repetitions >= 4);

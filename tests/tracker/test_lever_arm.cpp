@@ -155,11 +155,11 @@ TEST_CASE("lever arm: what is not a rotation about a fixed shoulder is refused, 
   }
   SUBCASE("a recording that is all T-pose: nothing after it to fit") {
     sim::MotionSpec s = spec(sim::Motion::kReachForward, sim::Speed::kRapid, 1);
-    s.duration_s = 2.8;  // inside the 3 s still T-pose, past its 2.5 s window
+    s.duration_s = 2.8;  // inside the 3 s still T-pose, past its 2 s window
     const io::ArmRecording rec = record(s, sim::SensorModelParams{}, geometry);
     const ArmTrack track = trackRecording(rec, ArmTrackingParams{});
     // Shorter than the window, it has no T-pose to define G at all.
-    s.duration_s = 2.0;
+    s.duration_s = 1.5;
     CHECK_THROWS_AS(trackRecording(record(s, sim::SensorModelParams{}, geometry), ArmTrackingParams{}), NoTPoseError);
     REQUIRE(track.lever_arm);
     CHECK_FALSE(track.lever_arm->valid);

@@ -31,7 +31,7 @@ TEST_CASE("window: Yaw reset by the Device tab's button and by Y re-aligns the h
 TEST_CASE("window: a 60 uT disturbance from 3 s to 6 s turns the heading badge amber with the reason, then calm") {
   SKIP_WITHOUT_WINDOW_TOOLS();
   TempDir dir;
-  // Tracking starts at 2.5 s; a 60 µT field fails today's strength test for sure.
+  // Tracking starts at 2 s; a 60 µT field fails today's strength test for sure.
   const auto params = dir.write("disturbed.txt", "mag_disturbance = 3 3 60 0 0\n");
   RealWindow w(dir / "", "--seconds 120 --sensor-params " + params.string());
   INFO(w.log());

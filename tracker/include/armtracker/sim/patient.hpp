@@ -64,8 +64,8 @@ struct PatientParams {
   double tpose_s = 3.0;
   double tpose_elbow_deg = 5.0;
   // Reach: when the scored session's first sample comes, s (ArmTrackingParams::
-  // tpose_alignment_s, the T-pose window). Default 2.5, range [0, 1000].
-  double session_start_s = 2.5;
+  // tpose_alignment_s, the T-pose window). Default 2, range [0, 1000].
+  double session_start_s = 2.0;
   // The grid the scorer sees the arm on, Hz (SensorModelParams::rate_hz). Default 100,
   // range [1, 10000].
   double sample_rate_hz = 100.0;

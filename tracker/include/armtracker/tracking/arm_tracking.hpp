@@ -34,8 +34,10 @@ struct ArmTrackingParams {
   // that passes tpose_check defines G (a run that starts with motion waits for it). Its mean
   // gravity direction gives the IMU's tilt on the arm (a strap never sits exactly along the
   // bone), which is removed so that G is level with z up, as the paper's Fig. 1 draws it; 0
-  // leaves the IMU frame at the first sample as G, unchecked. Default 2.5, range [0, 60].
-  double tpose_alignment_s = 2.5;
+  // leaves the IMU frame at the first sample as G, unchecked. Default 2 (long enough for the
+  // stillness test and a mean tilt to 0.01°; short enough that a live run joined a second into
+  // a 3 s T-pose still finds one), range [0, 60].
+  double tpose_alignment_s = 2.0;
   // With kTPose and tpose_alignment_s > 0: what makes a window a still T-pose (tpose.hpp).
   calibration::TPoseWindowParams tpose_check{};
   // With the T-pose alignment: also turn G about its vertical so that x runs along the bone
