@@ -15,6 +15,17 @@ endforeach()
 # message when it is absent, so the suite passes on a bare clone.
 get_filename_component(ARMTRACKER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
 
+# tracker/'s folders include one another in one direction (docs/conventions.md, "Layers"); the
+# second test shows the check refuses an upward include (a fixture filter header that includes
+# tracking), by the message it must give.
+add_test(NAME "layers: every include in tracker/ goes to a lower layer"
+         COMMAND ${CMAKE_COMMAND} -DTRACKER_DIR=${CMAKE_SOURCE_DIR}/tracker -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
+add_test(NAME "layers: the check refuses a filter header that includes the tracking layer"
+         COMMAND ${CMAKE_COMMAND} -DTRACKER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/layers/fixture_upward
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
+set_tests_properties("layers: the check refuses a filter header that includes the tracking layer" PROPERTIES
+  PASS_REGULAR_EXPRESSION "upward.hpp: #include \"armtracker/tracking/arm_tracker.hpp\": filter \\(layer 1\\) may include only lower layers, and tracking is layer 3")
+
 file(GLOB_RECURSE ARMTRACKER_TRACKER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tracker/*.cpp)
 add_executable(tracker_tests ${ARMTRACKER_TRACKER_TESTS})
 target_link_libraries(tracker_tests PRIVATE armtracker_core doctest::doctest)

@@ -47,7 +47,7 @@ struct ErrorSum {
   }
 };
 
-io::ArmRecording trialRecording(const sim::BenchTrial& trial, const ArmGeometry& geometry) {
+ArmRecording trialRecording(const sim::BenchTrial& trial, const ArmGeometry& geometry) {
   return sim::toRecording(sim::simulateTrial(trial, geometry));
 }
 
@@ -59,7 +59,7 @@ void printRmseSuite(const std::vector<sim::BenchTrial>& trials, const ArmTrackin
   ErrorSum all;
   for (const sim::BenchTrial& trial : trials) {
     progress.update(++trials_before);
-    const io::ArmRecording recording = trialRecording(trial, params.geometry);
+    const ArmRecording recording = trialRecording(trial, params.geometry);
     const ArmErrors e = armErrors(trackRecording(recording, params), recording);
     by_motion[std::string(sim::motionName(trial.motion.motion))].add(e);
     by_speed[std::string(sim::speedName(trial.motion.speed))].add(e);

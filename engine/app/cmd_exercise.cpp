@@ -78,7 +78,7 @@ int runExercise(const ExerciseCommandArgs& args) {
   if (patient_id) db.emplace(historyFile(args.patient));
   exercise::ExerciseSession session(config);
 
-  const io::ArmRecording recording = io::readArmRecording(in);
+  const ArmRecording recording = io::readArmRecording(in);
   if (recording.samples.empty()) throw UsageError(in + ": the recording has no samples");
   if (recording.elbow_rad.empty() && recording.pot_raw.empty()) {
     throw UsageError(in + ": no elbow_deg or pot_raw column, so no elbow angle to track");

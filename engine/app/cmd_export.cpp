@@ -48,7 +48,7 @@ int runExport(const ExportArgs& args) {
     std::snprintf(text, sizeof text, "%g", fps);
     throw UsageError(std::string("--fps: ") + text + ", expected frames per second in [1, 1000]");
   }
-  io::ArmRecording recording = io::readArmRecording(in);
+  ArmRecording recording = io::readArmRecording(in);
   if (recording.elbow_rad.empty() && recording.pot_raw.empty()) {
     throw UsageError(in + ": no elbow_deg or pot_raw column, so no elbow angle to track");
   }

@@ -88,7 +88,7 @@ int runScreenshot(const ScreenshotArgs& args) {
   } else {
     const std::string& replay = *args.replay;
     const double at_s = args.at_s.value_or(0.0);
-    const io::ArmRecording recording = io::readArmRecording(replay);
+    const ArmRecording recording = io::readArmRecording(replay);
     const auto samples = poseSamples(trackRecordingFile(recording, params, replay));
     if (samples.empty() || at_s < samples.front().t_s || at_s > samples.back().t_s) {
       char range[96];

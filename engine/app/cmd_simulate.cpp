@@ -14,7 +14,7 @@
 #include "armtracker/sim/patient.hpp"
 #include "armtracker/sim/range_check.hpp"
 #include "armtracker/sim/sensor_model.hpp"
-#include "armtracker/sim/sensor_params_io.hpp"
+#include "armtracker/io/sensor_params_io.hpp"
 #include "armtracker/tracking/arm_tracking.hpp"
 #include "cli_errors.hpp"
 #include "commands.hpp"
@@ -59,7 +59,7 @@ int runSimulate(const SimulateArgs& args) {
   sim::SensorModelParams sensors;
   if (const auto& file = args.sensor_params_file) {
     try {
-      sim::loadSensorParams(*file, sensors);
+      io::loadSensorParams(*file, sensors);
     } catch (const std::runtime_error& e) {
       throw UsageError(e.what());
     }

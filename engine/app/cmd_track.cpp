@@ -128,7 +128,7 @@ int runTrack(const TrackArgs& args) {
   if (args.seconds) throw UsageError("--seconds goes with --device");
   if (!args.in) throw UsageError("give --in REC.csv or --device PATH");
   const std::string& in = *args.in;
-  io::ArmRecording recording = io::readArmRecording(in);
+  ArmRecording recording = io::readArmRecording(in);
   if (recording.elbow_rad.empty() && recording.pot_raw.empty()) {
     throw UsageError(in + ": no elbow_deg or pot_raw column, so no elbow angle to track");
   }
@@ -150,7 +150,7 @@ struct EvaluateArgs {
 int runEvaluate(const EvaluateArgs& args) {
   const ArmTrackingParams params = trackingParams(args.tracking);
   const std::string& in = args.in;
-  io::ArmRecording recording = io::readArmRecording(in);
+  ArmRecording recording = io::readArmRecording(in);
   if (recording.truth.empty()) throw UsageError(in + ": no truth columns (true_q_w.., true_elbow_x.., ...)");
   addYawResets(args.yaw_resets_s, recording, in);
   const ArmTrack track = trackRecordingFile(recording, params, in);

@@ -14,7 +14,7 @@
 #include "armtracker/pipeline/device_source.hpp"
 #include "armtracker/pipeline/pipeline.hpp"
 #include "armtracker/pipeline/sample_source.hpp"
-#include "armtracker/sim/sensor_params_io.hpp"
+#include "armtracker/io/sensor_params_io.hpp"
 #include "cli_errors.hpp"
 #include "commands.hpp"
 #include "history_options.hpp"
@@ -100,7 +100,7 @@ int runView(const ViewCommandArgs& args) {
     // disturbance for the heading badge, say): FILE:LINE errors are the command line's.
     if (args.device || args.replay) throw UsageError("--sensor-params is the simulator's: not with --device or --replay");
     try {
-      sim::loadSensorParams(*file, sim.sensors);
+      io::loadSensorParams(*file, sim.sensors);
     } catch (const std::runtime_error& e) {
       throw UsageError(e.what());
     }

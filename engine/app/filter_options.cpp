@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "armtracker/io/filter_params_io.hpp"
 #include "cli_errors.hpp"
 
 namespace armtracker::cli {
@@ -47,7 +48,7 @@ FilterConfig filterConfig(const FilterArgs& args) {
   FilterConfig config;
   if (args.params_file) {
     try {
-      loadFilterParams(*args.params_file, config);
+      io::loadFilterParams(*args.params_file, config);
     } catch (const std::runtime_error& e) {
       throw UsageError(e.what());
     }

@@ -73,7 +73,7 @@ void addYawResetOption(CLI::App& command, std::vector<std::string>& times_s) {
       ->allow_extra_args(false);
 }
 
-void addYawResets(const std::vector<std::string>& times_s, io::ArmRecording& recording, const std::string& path) {
+void addYawResets(const std::vector<std::string>& times_s, ArmRecording& recording, const std::string& path) {
   for (const std::string& text : times_s) {
     double t_s = 0.0;
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), t_s);
@@ -118,7 +118,7 @@ std::string yawResetSummary(const ArmTrack& track) {
   return line;
 }
 
-ArmTrack trackRecordingFile(const io::ArmRecording& recording, const ArmTrackingParams& params, const std::string& path) {
+ArmTrack trackRecordingFile(const ArmRecording& recording, const ArmTrackingParams& params, const std::string& path) {
   try {
     Progress progress(path + ": tracking sample", recording.samples.size());
     return trackRecording(recording, params, [&progress](std::size_t samples_done) { progress.update(samples_done); });

@@ -35,13 +35,13 @@ ArmTrackingParams trackingParams(const TrackingArgs& args);
 void addYawResetOption(CLI::App& command, std::vector<std::string>& times_s);
 // Adds each --yaw-reset-at to recording.yaw_reset_t_s. Throws UsageError naming the option, the
 // value and the recording (`path`) when T is not a number within its first to last sample time.
-void addYawResets(const std::vector<std::string>& times_s, io::ArmRecording& recording, const std::string& path);
+void addYawResets(const std::vector<std::string>& times_s, ArmRecording& recording, const std::string& path);
 
 // trackRecording on the recording read from `path`, with its progress on a terminal
 // (progress.hpp); a recording with no still T-pose (NoTPoseError) becomes an InputError (exit
 // status 2, no pointer to the options: the command line was right) that names the file and the
 // reason, so it is refused rather than tracked in a G that is no T-pose.
-ArmTrack trackRecordingFile(const io::ArmRecording& recording, const ArmTrackingParams& params, const std::string& path);
+ArmTrack trackRecordingFile(const ArmRecording& recording, const ArmTrackingParams& params, const std::string& path);
 
 // What the lever-arm fit did, in one line: the turn applied about the vertical, or why not
 // ("lever-arm alignment: ..."; track and export print it after the recording's name).

@@ -22,7 +22,7 @@ using namespace armtracker::pipeline;
 
 namespace {
 
-io::ArmRecording simulatedRecording(double seconds, unsigned seed) {
+ArmRecording simulatedRecording(double seconds, unsigned seed) {
   sim::MotionSpec spec;
   spec.motion = sim::Motion::kReachForward;
   spec.duration_s = seconds;
@@ -30,7 +30,7 @@ io::ArmRecording simulatedRecording(double seconds, unsigned seed) {
   return sim::toRecording(sim::simulate(sim::ArmTrajectory(spec), sim::SensorModelParams{}, ArmGeometry{}, seconds, seed));
 }
 
-RawSample rawFromRecording(const io::ArmRecording& recording, std::size_t i) {
+RawSample rawFromRecording(const ArmRecording& recording, std::size_t i) {
   RawSample s;
   s.index = i;
   s.imu = recording.samples[i];
@@ -68,7 +68,7 @@ bool consistent(const ArmState& s) {
 }  // namespace
 
 TEST_CASE("LiveArmTracker gives trackRecording's states once the T-pose window is over") {
-  const io::ArmRecording recording = simulatedRecording(8.0, 3);
+  const ArmRecording recording = simulatedRecording(8.0, 3);
   // The batch run to match is the live tracker's pass alone, without what hindsight adds.
   ArmTrackingParams params;
   params.hindsight = false;
@@ -108,7 +108,7 @@ TEST_CASE("a live run joined 1 s into the 3 s T-pose finds it, and its elbow is 
   spec.motion = sim::Motion::kShoulderAbduction;
   spec.duration_s = 30.0;
   spec.seed = 2;
-  const io::ArmRecording recording =
+  const ArmRecording recording =
       sim::toRecording(sim::simulate(sim::ArmTrajectory(spec), sim::SensorModelParams{}, ArmGeometry{}, spec.duration_s, spec.seed));
   const ArmTrackingParams params;
   const ArmTrack batch = trackRecording(recording, params);
@@ -137,7 +137,7 @@ TEST_CASE("a live run joined 1 s into the 3 s T-pose finds it, and its elbow is 
 }
 
 TEST_CASE("LiveArmTracker with accmag init tracks from the first sample, in ENU") {
-  const io::ArmRecording recording = simulatedRecording(3.0, 4);
+  const ArmRecording recording = simulatedRecording(3.0, 4);
   ArmTrackingParams params;
   params.init = InitMode::kAccMag;
   const ArmTrack batch = trackRecording(recording, params);
@@ -153,7 +153,7 @@ namespace {
 
 constexpr double kDeg = kRadPerDeg;
 
-io::ArmRecording viaPoseRecording(std::vector<sim::ViaPose> via, double seconds, unsigned seed) {
+ArmRecording viaPoseRecording(std::vector<sim::ViaPose> via, double seconds, unsigned seed) {
   return sim::toRecording(
       sim::simulate(sim::ArmTrajectory(std::move(via)), sim::SensorModelParams{}, ArmGeometry{}, seconds, seed));
 }
@@ -161,7 +161,7 @@ io::ArmRecording viaPoseRecording(std::vector<sim::ViaPose> via, double seconds,
 // 4 s of arm motion (a forward swing up and down and out), the still T-pose from 4 s to 8 s,
 // then a forward flexion to 97° held from 9.5 s to 11 s: the clinic's case, where a G taken from
 // the first 2 s read that reach as about 0°.
-io::ArmRecording motionThenTPose(unsigned seed) {
+ArmRecording motionThenTPose(unsigned seed) {
   const sim::JointPose tpose{0.0, 90.0 * kDeg, 0.0, 5.0 * kDeg};
   const sim::JointPose reach{90.0 * kDeg, 97.0 * kDeg, 0.0, 5.0 * kDeg};
   return viaPoseRecording({{0.0, {90.0 * kDeg, 30.0 * kDeg, 0.0, 20.0 * kDeg}},
@@ -177,7 +177,7 @@ io::ArmRecording motionThenTPose(unsigned seed) {
 }  // namespace
 
 TEST_CASE("after a moving start, live and batch take G from the still T-pose at 4 s and agree sample by sample") {
-  const io::ArmRecording recording = motionThenTPose(11);
+  const ArmRecording recording = motionThenTPose(11);
   ArmTrackingParams params;
   params.hindsight = false;  // the live tracker's pass alone, as live
   const ArmTrack batch = trackRecording(recording, params);
@@ -230,7 +230,7 @@ TEST_CASE("after a moving start, live and batch take G from the still T-pose at 
 
 TEST_CASE("an arm held still but hanging is no T-pose: live keeps waiting with the reason, batch refuses it") {
   const sim::JointPose hanging{0.0, 0.0, 0.0, 5.0 * kDeg};
-  const io::ArmRecording recording = viaPoseRecording({{0.0, hanging}, {8.0, hanging}}, 8.0, 5);
+  const ArmRecording recording = viaPoseRecording({{0.0, hanging}, {8.0, hanging}}, 8.0, 5);
   ArmTrackingParams params;
   try {
     (void)trackRecording(recording, params);

@@ -172,7 +172,7 @@ TEST_CASE("Pipeline over the virtual device: the live states equal batch trackin
   // The same samples as a recording, without the first (the link's anchor frame).
   sim::MotionSpec spec = stream.motion;
   spec.duration_s = stream.seconds;
-  io::ArmRecording recording =
+  ArmRecording recording =
       sim::toRecording(sim::simulate(sim::ArmTrajectory(spec), stream.sensors, stream.geometry, stream.seconds, spec.seed));
   recording.samples.erase(recording.samples.begin());
   recording.pot_raw.erase(recording.pot_raw.begin());
@@ -281,7 +281,7 @@ TEST_CASE("Pipeline over a virtual UM7 (its own protocol over the pty): the orie
   stream.speed = 10.0;
   sim::MotionSpec spec = stream.motion;
   spec.duration_s = stream.seconds;
-  io::ArmRecording recording =
+  ArmRecording recording =
       sim::toRecording(sim::simulate(sim::ArmTrajectory(spec), stream.sensors, stream.geometry, stream.seconds, spec.seed));
   // The UM7's time registers are floats.
   for (ImuSample& imu : recording.samples) imu.t_s = static_cast<double>(static_cast<float>(imu.t_s));

@@ -19,7 +19,7 @@ using namespace std::chrono_literals;
 
 namespace {
 
-io::ArmRecording recordingOf(double seconds, unsigned seed) {
+ArmRecording recordingOf(double seconds, unsigned seed) {
   sim::MotionSpec spec;
   spec.motion = sim::Motion::kGivingDirections;
   spec.duration_s = seconds;
@@ -168,7 +168,7 @@ TEST_CASE("SimulatorSource: cue changes keep the truth continuous and suspend th
 }
 
 TEST_CASE("ReplaySource: real-time pace, pause, seek and the end of the recording") {
-  const io::ArmRecording recording = recordingOf(3.0, 1);
+  const ArmRecording recording = recordingOf(3.0, 1);
   auto control = std::make_shared<ReplayControl>();
   ReplaySource source(recording, "reach.csv", control);
   CHECK(control->duration_s() == doctest::Approx(3.0));
@@ -204,7 +204,7 @@ TEST_CASE("ReplaySource: real-time pace, pause, seek and the end of the recordin
 }
 
 TEST_CASE("ReplaySource: a seek while paused is carried out (the state at the target shows), then it waits") {
-  const io::ArmRecording recording = recordingOf(3.0, 1);
+  const ArmRecording recording = recordingOf(3.0, 1);
   auto control = std::make_shared<ReplayControl>();
   ReplaySource source(recording, "reach.csv", control);
   RawSample s = nextSample(source);
@@ -231,7 +231,7 @@ TEST_CASE("ReplaySource: a seek while paused is carried out (the state at the ta
 }
 
 TEST_CASE("Pipeline over a replay gives trackRecording's states, and a looping replay restarts the tracking") {
-  const io::ArmRecording recording = recordingOf(4.0, 2);
+  const ArmRecording recording = recordingOf(4.0, 2);
   // The batch run to match is the live tracker's pass alone, without what hindsight adds.
   ArmTrackingParams causal;
   causal.hindsight = false;
@@ -270,7 +270,7 @@ TEST_CASE("Pipeline over a replay gives trackRecording's states, and a looping r
 
 TEST_CASE("ReplaySource: a missing or unusable recording is refused with its name") {
   CHECK_THROWS_WITH(ReplaySource("/nonexistent/rec.csv", nullptr), doctest::Contains("/nonexistent/rec.csv"));
-  io::ArmRecording no_elbow = recordingOf(1.0, 1);
+  ArmRecording no_elbow = recordingOf(1.0, 1);
   no_elbow.pot_raw.clear();
   CHECK_THROWS_WITH_AS(ReplaySource(no_elbow, "imu-only.csv", nullptr), doctest::Contains("imu-only.csv: no elbow_deg or pot_raw"),
                        std::invalid_argument);

@@ -21,7 +21,7 @@ using namespace armtracker::pipeline;
 
 namespace {
 
-RawSample rawSample(const io::ArmRecording& recording, std::size_t i, bool yaw_reset) {
+RawSample rawSample(const ArmRecording& recording, std::size_t i, bool yaw_reset) {
   RawSample s;
   s.index = i;
   s.imu = recording.samples[i];
@@ -46,11 +46,11 @@ io::RecordRow recordRow(const ArmState& state, const RawSample& sample) {
 }  // namespace
 
 TEST_CASE("yaw reset live: LiveArmTracker and trackRecording agree sample by sample with a reset, and its state says so") {
-  io::ArmRecording recording = test::turnedTPoseRecording(8);
+  ArmRecording recording = test::turnedTPoseRecording(8);
   ArmTrackingParams params;
   params.hindsight = false;  // the live tracker's pass alone, as live
   recording.yaw_reset_t_s = {test::kTurnedTPoseResetS};
-  const std::size_t k = io::yawResetSamples(recording).front();
+  const std::size_t k = yawResetSamples(recording).front();
   const ArmTrack batch = trackRecording(recording, params);
   REQUIRE(batch.yaw_reset_indices == std::vector<std::size_t>{k});
 
@@ -80,7 +80,7 @@ TEST_CASE("yaw reset live: LiveArmTracker and trackRecording agree sample by sam
 }
 
 TEST_CASE("yaw reset live: recorded by the recorder, read back and tracked, the recording gives the live states") {
-  const io::ArmRecording source = test::turnedTPoseRecording(9);
+  const ArmRecording source = test::turnedTPoseRecording(9);
   ArmTrackingParams params;
   params.hindsight = false;  // the live tracker's pass alone, as live
   const std::size_t k = static_cast<std::size_t>(test::kTurnedTPoseResetS * 100.0) + 7;  // any sample after G
@@ -97,7 +97,7 @@ TEST_CASE("yaw reset live: recorded by the recorder, read back and tracked, the 
     recorder.close();
     REQUIRE_FALSE(recorder.status().failed);
   }
-  const io::ArmRecording back = io::readArmRecording(file);
+  const ArmRecording back = io::readArmRecording(file);
   std::filesystem::remove(file);
   REQUIRE(back.yaw_reset_t_s == std::vector<double>{source.samples[k].t_s});  // exactly
   const ArmTrack replayed = trackRecording(back, params);
@@ -110,7 +110,7 @@ TEST_CASE("yaw reset live: recorded by the recorder, read back and tracked, the 
 }
 
 TEST_CASE("yaw reset live: Pipeline::requestYawReset marks the next sample once, and the tracker re-aligns there") {
-  io::ArmRecording recording = test::turnedTPoseRecording(10);
+  ArmRecording recording = test::turnedTPoseRecording(10);
   PipelineParams params;
   params.tracking.lever_arm_alignment = false;
   std::vector<ArmState> published;

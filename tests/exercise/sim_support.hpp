@@ -13,7 +13,7 @@ namespace armtracker::test {
 
 struct SimRun {
   sim::ArmTrajectory trajectory;
-  io::ArmRecording recording;
+  ArmRecording recording;
   double duration_s;
 };
 
@@ -23,14 +23,14 @@ inline SimRun simulateMotion(sim::Motion motion, double duration_s, unsigned see
   spec.duration_s = duration_s;
   spec.seed = seed;
   sim::ArmTrajectory trajectory(spec);
-  io::ArmRecording recording =
+  ArmRecording recording =
       sim::toRecording(sim::simulate(trajectory, sim::SensorModelParams{}, ArmGeometry{}, duration_s, seed));
   return {trajectory, recording, duration_s};
 }
 
 inline constexpr double kTposeWindowS = 2.0;  // ArmTrackingParams::tpose_alignment_s's default
 
-inline exercise::ExerciseSession runTracked(const io::ArmRecording& recording, const exercise::ExerciseConfig& config) {
+inline exercise::ExerciseSession runTracked(const ArmRecording& recording, const exercise::ExerciseConfig& config) {
   const ArmTrack track = trackRecording(recording, ArmTrackingParams{});
   exercise::ExerciseSession session(config);
   for (std::size_t i = 0; i < track.t_s.size(); ++i) {
@@ -41,12 +41,12 @@ inline exercise::ExerciseSession runTracked(const io::ArmRecording& recording, c
   return session;
 }
 
-inline exercise::ExerciseSession runTruth(const io::ArmRecording& recording, const exercise::ExerciseConfig& config) {
+inline exercise::ExerciseSession runTruth(const ArmRecording& recording, const exercise::ExerciseConfig& config) {
   exercise::ExerciseSession session(config);
   for (std::size_t i = 0; i < recording.samples.size(); ++i) {
     const double t = recording.samples[i].t_s;
     if (t < recording.samples.front().t_s + kTposeWindowS) continue;
-    const io::ArmTruth& truth = recording.truth[i];
+    const ArmTruth& truth = recording.truth[i];
     session.update(exercise::ExerciseInput{t, truth.q_G_from_upperarm, truth.elbow_rad, truth.elbow_G_m, truth.wrist_G_m});
   }
   return session;

@@ -1,4 +1,4 @@
-// The viewer's hook: ExerciseSession::update(const ArmState&) fed by the live pipeline
+// The viewer's hook: pipeline::SharedExerciseSession fed by the live pipeline
 // (worker thread, on_state) from a replayed simulated recording scores the same as the
 // headless path (trackRecording), so live, virtual-device and replay sessions agree.
 #include <doctest/doctest.h>
@@ -7,7 +7,7 @@
 #include <memory>
 #include <thread>
 
-#include "armtracker/exercise/shared_session.hpp"
+#include "armtracker/pipeline/shared_exercise_session.hpp"
 #include "armtracker/pipeline/pipeline.hpp"
 #include "armtracker/pipeline/sample_source.hpp"
 #include "exercise/sim_support.hpp"
@@ -20,7 +20,7 @@ TEST_CASE("live pipeline: a session fed per published state matches the headless
   ex::ExerciseConfig config;
   config.kind = ex::ExerciseKind::kRangeOfMotion;
   config.movement = ex::RomMovement::kElbowFlexion;
-  ex::SharedExerciseSession live_session(config);
+  pl::SharedExerciseSession live_session(config);
   pl::PipelineParams params;
   params.on_state = [&live_session](const pl::ArmState& s, const pl::RawSample&) { live_session.update(s); };
   auto control = std::make_shared<pl::ReplayControl>();

@@ -14,7 +14,7 @@ using namespace armtracker;
 
 namespace {
 
-io::ArmRecording patientRecording(const exercise::ExerciseConfig& config, const sim::PatientParams& params) {
+ArmRecording patientRecording(const exercise::ExerciseConfig& config, const sim::PatientParams& params) {
   const sim::PatientMotion motion = sim::patientMotion(config, params);
   return sim::toRecording(
       sim::simulate(motion.trajectory, sim::SensorModelParams{}, config.geometry, motion.duration_s, params.seed));
@@ -153,7 +153,7 @@ TEST_CASE("patient: path traced close to the path unimpaired (truth and tracked,
     sim::PatientParams params;
     params.duration_s = 25.0;
     const sim::PatientMotion motion = sim::patientMotion(config, params);
-    const io::ArmRecording recording = patientRecording(config, params);
+    const ArmRecording recording = patientRecording(config, params);
     // While tracing: from the first via-pose passed through (the arm on the path since the one
     // before it) on; before it the arm comes from the T-pose.
     double trace_from_s = 0.0;

@@ -5,6 +5,7 @@
 
 #include "armtracker/exercise/reach.hpp"
 #include "armtracker/exercise/session.hpp"
+#include "armtracker/pipeline/shared_exercise_session.hpp"
 
 namespace ex = armtracker::exercise;
 using armtracker::ArmGeometry;
@@ -166,18 +167,19 @@ TEST_CASE("reach session: repetitions are touched targets, the overlay shows the
 TEST_CASE("session: only tracking pipeline states count, the T-pose window and a lost link do not") {
   ex::ExerciseConfig c;
   c.kind = ex::ExerciseKind::kRangeOfMotion;
-  ex::ExerciseSession s(c);
+  armtracker::pipeline::SharedExerciseSession shared(c);
   armtracker::pipeline::ArmState state;
   state.wrist_G_m = kRest;
   for (const auto status : {armtracker::pipeline::TrackingStatus::kNoData, armtracker::pipeline::TrackingStatus::kInitialising,
                             armtracker::pipeline::TrackingStatus::kLinkLost, armtracker::pipeline::TrackingStatus::kFailed}) {
     state.status = status;
-    s.update(state);
+    shared.update(state);
   }
-  CHECK(s.samples().empty());
+  CHECK(shared.snapshot().samples().empty());
   state.status = armtracker::pipeline::TrackingStatus::kTracking;
   state.t_s = 4.0;
-  s.update(state);
+  shared.update(state);
+  const ex::ExerciseSession s = shared.snapshot();
   REQUIRE(s.samples().size() == 1);
   CHECK(s.samples()[0].t_s == 4.0);
   // Identity q_G_from_upperarm is the T-pose: 90° of abduction.

@@ -10,8 +10,9 @@
 #include <string_view>
 
 #include "armtracker/filter/filter_factory.hpp"
+#include "armtracker/io/filter_params_io.hpp"
 #include "armtracker/io/key_value.hpp"
-#include "armtracker/sim/sensor_params_io.hpp"
+#include "armtracker/io/sensor_params_io.hpp"
 
 namespace {
 
@@ -41,14 +42,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     armtracker::FilterConfig config;
-    armtracker::parseFilterParams(text, "filters.txt", config);
+    armtracker::io::parseFilterParams(text, "filters.txt", config);
     for (const std::string& name : armtracker::filterNames()) (void)armtracker::makeFilter(name, config);
   } catch (const std::invalid_argument&) {
   } catch (const std::runtime_error&) {
   }
   try {
     armtracker::sim::SensorModelParams params;
-    armtracker::sim::parseSensorParams(text, "sensors.txt", params);
+    armtracker::io::parseSensorParams(text, "sensors.txt", params);
   } catch (const std::invalid_argument&) {
   } catch (const std::runtime_error&) {
   }

@@ -93,7 +93,7 @@ TEST_CASE("export: assimp (an independent importer) reads the BVH's hierarchy an
 }
 
 TEST_CASE("export: a recording written by the live recorder exports too") {
-  const io::ArmRecording source = io::readArmRecording(simulatedRecording());
+  const ArmRecording source = io::readArmRecording(simulatedRecording());
   const fs::path live = scratchDir() / "export_live.csv";
   {
     io::Recorder recorder({.file = live});
@@ -154,7 +154,7 @@ TEST_CASE("export: --lever-arm on|off tracks as track does and prints track's li
   spec.seed = 1;
   io::writeArmRecording(in, sim::toRecording(sim::simulate(sim::ArmTrajectory(spec), sim::SensorModelParams{},
                                                            ArmGeometry{}, spec.duration_s, spec.seed)));
-  const io::ArmRecording recording = io::readArmRecording(in);
+  const ArmRecording recording = io::readArmRecording(in);
   const std::string prefix = in.string() + ": lever-arm alignment: ";
   struct Exported {
     std::string line, angles;  // what it printed about the alignment, and the file

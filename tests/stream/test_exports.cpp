@@ -17,7 +17,7 @@ using namespace armtracker;
 namespace {
 
 struct Tracked {
-  io::ArmRecording recording;
+  ArmRecording recording;
   ArmTrack track;
 };
 

@@ -54,7 +54,7 @@ TEST_CASE("glTF animation: validator reports 0 errors, re-read keys reproduce th
   spec.duration_s = 8.0;
   spec.seed = 6;
   ArmTrackingParams params;
-  const io::ArmRecording rec = sim::toRecording(
+  const ArmRecording rec = sim::toRecording(
       sim::simulate(sim::ArmTrajectory(spec), sim::SensorModelParams{}, params.geometry, spec.duration_s, spec.seed));
   const ArmTrack track = trackRecording(rec, params);
   const exports::ArmKeyframes keys = exports::resampleArmTrack(track, exports::medianSampleInterval_s(track));

@@ -64,7 +64,7 @@ std::vector<io::RecordRow> simulatedRows(double seconds) {
 
 // Every row in the file equals the source row of the same index (the format is exact).
 void checkRowsMatch(const fs::path& file, const std::vector<io::RecordRow>& rows, std::size_t expected_rows) {
-  const io::ArmRecording rec = io::readArmRecording(file);
+  const ArmRecording rec = io::readArmRecording(file);
   REQUIRE(rec.samples.size() == expected_rows);
   REQUIRE(rec.pot_raw.size() == expected_rows);
   const io::CsvColumns est = io::readCsvColumns(file, {"est_q_w", "est_q_y", "est_elbow_deg", "est_wrist_z", "status",
@@ -157,7 +157,7 @@ TEST_CASE("recorder: kill -9 mid-recording leaves a readable file missing at mos
   for (std::uint32_t i = 0; ::read(progress[0], &i, sizeof i) == sizeof i;) last = i;  // appends before the kill
   ::close(progress[0]);
 
-  const io::ArmRecording rec = io::readArmRecording(file);  // throws on a torn line
+  const ArmRecording rec = io::readArmRecording(file);  // throws on a torn line
   const std::size_t appended = last + 1;
   const std::size_t lost = appended - rec.samples.size();
   MESSAGE("kill -9 after " << appended << " appended rows: " << rec.samples.size() << " in the file, " << lost
@@ -196,7 +196,7 @@ TEST_CASE("recorder: kill -9 while writing flat out never leaves a torn line") {
     ::waitpid(child, nullptr, 0);
     CAPTURE(trial);
     CAPTURE(wait_ms);
-    const io::ArmRecording rec = io::readArmRecording(file);  // throws on a torn line
+    const ArmRecording rec = io::readArmRecording(file);  // throws on a torn line
     CHECK(fs::file_size(file) > 0);
     // Rows repeat the stream; each one must equal its source row.
     for (std::size_t i = 0; i < rec.samples.size(); ++i) {

@@ -12,7 +12,7 @@ namespace armtracker::test {
 
 inline constexpr double kTurnedTPoseResetS = 9.0;
 
-inline io::ArmRecording turnedTPoseRecording(unsigned seed) {
+inline ArmRecording turnedTPoseRecording(unsigned seed) {
   const double deg = kRadPerDeg;
   const sim::JointPose tpose{0.0, 90.0 * deg, 0.0, 5.0 * deg};
   const sim::JointPose reach{90.0 * deg, 80.0 * deg, 0.0, 40.0 * deg};

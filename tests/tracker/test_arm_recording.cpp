@@ -20,8 +20,8 @@ std::filesystem::path tempFile(const std::string& name) {
   return std::filesystem::temp_directory_path() / ("armtracker-rec-" + std::to_string(::getpid()) + "-" + name);
 }
 
-io::ArmRecording sampleRecording() {
-  io::ArmRecording r;
+ArmRecording sampleRecording() {
+  ArmRecording r;
   for (int i = 0; i < 5; ++i) {
     ImuSample s;
     s.t_s = 0.01 * i;
@@ -30,7 +30,7 @@ io::ArmRecording sampleRecording() {
     s.mag_sensor_ut = {1.0, 20.0, -40.0 + i};
     r.samples.push_back(s);
     r.pot_raw.push_back(300 + i);
-    io::ArmTruth t;
+    ArmTruth t;
     t.q_G_from_upperarm = so3::exp(Eigen::Vector3d(0.1 * i, 0.2, -0.3));
     t.elbow_rad = 0.05 * i;
     t.elbow_G_m = {0.3, 0.01 * i, 0.0};
@@ -44,9 +44,9 @@ io::ArmRecording sampleRecording() {
 
 TEST_CASE("recording: a round trip keeps samples, potentiometer counts and truth exactly") {
   const auto file = tempFile("roundtrip.csv");
-  const io::ArmRecording written = sampleRecording();
+  const ArmRecording written = sampleRecording();
   io::writeArmRecording(file, written);
-  const io::ArmRecording read = io::readArmRecording(file);
+  const ArmRecording read = io::readArmRecording(file);
   std::filesystem::remove(file);
   REQUIRE(read.samples.size() == written.samples.size());
   REQUIRE(read.pot_raw == written.pot_raw);
@@ -82,9 +82,9 @@ TEST_CASE("recording: text in memory parses as the file does, and its errors car
   const auto file = tempFile("memory.csv");
   io::writeArmRecording(file, sampleRecording());
   const std::string text = io::readCsvText(file);
-  const io::ArmRecording from_file = io::readArmRecording(file);
+  const ArmRecording from_file = io::readArmRecording(file);
   std::filesystem::remove(file);
-  const io::ArmRecording from_text = io::parseArmRecording(text, "upload.csv");
+  const ArmRecording from_text = io::parseArmRecording(text, "upload.csv");
   REQUIRE(from_text.samples.size() == from_file.samples.size());
   CHECK(from_text.pot_raw == from_file.pot_raw);
   for (std::size_t i = 0; i < from_file.samples.size(); ++i) {

@@ -12,7 +12,7 @@ using namespace armtracker;
 
 namespace {
 
-io::ArmRecording record(const sim::MotionSpec& spec, const sim::SensorModelParams& sensors, const ArmGeometry& geometry) {
+ArmRecording record(const sim::MotionSpec& spec, const sim::SensorModelParams& sensors, const ArmGeometry& geometry) {
   return sim::toRecording(sim::simulate(sim::ArmTrajectory(spec), sensors, geometry, spec.duration_s, spec.seed));
 }
 
@@ -78,7 +78,7 @@ TEST_CASE("tracking: realistic sensors stay far inside the paper's 4 cm / 10 cm,
 }
 
 TEST_CASE("tracking: a recording without an elbow angle, and bad params, are refused") {
-  io::ArmRecording recording;
+  ArmRecording recording;
   recording.samples.resize(10);
   CHECK_THROWS_WITH_AS(trackRecording(recording, ArmTrackingParams{}), doctest::Contains("neither elbow_deg nor pot_raw"),
                        std::invalid_argument);
@@ -101,7 +101,7 @@ TEST_CASE("tracking: the calibration profile's gyro bias and hard/soft iron are 
   mag.hard_iron_ut = {12.0, -7.0, 20.0};
   mag.soft_iron_correction << 1.05, 0.02, 0.0, 0.02, 0.97, 0.01, 0.0, 0.01, 0.985;
   const Eigen::Vector3d bias_rad_s(0.02, -0.015, 0.01);
-  io::ArmRecording distorted = clean;
+  ArmRecording distorted = clean;
   for (auto& s : distorted.samples) {
     s.gyro_sensor_rad_s += bias_rad_s;
     s.mag_sensor_ut = mag.soft_iron_correction.inverse() * s.mag_sensor_ut + mag.hard_iron_ut;  // raw = W⁻¹ calibrated + h

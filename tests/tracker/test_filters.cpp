@@ -9,6 +9,7 @@
 #include <string>
 
 #include "armtracker/filter/filter_factory.hpp"
+#include "armtracker/io/filter_params_io.hpp"
 #include "support/synthetic_imu.hpp"
 #include "support/test_support.hpp"
 
@@ -334,13 +335,13 @@ TEST_CASE("filters: invalid params and unknown filter names are refused with the
 
 TEST_CASE("filters: params files set fields by name and name the line of a mistake") {
   FilterConfig config;
-  parseFilterParams("# tuning\nrobust.mag_heading_noise_rad = 0.25\n\npaper.unscented.alpha=0.5  # wider\n", "p.txt", config);
+  io::parseFilterParams("# tuning\nrobust.mag_heading_noise_rad = 0.25\n\npaper.unscented.alpha=0.5  # wider\n", "p.txt", config);
   CHECK(config.robust.mag_heading_noise_rad == 0.25);
   CHECK(config.paper.unscented.alpha == 0.5);
   FilterConfig untouched;
-  CHECK_THROWS_WITH(parseFilterParams("robust.bogus = 1\n", "p.txt", untouched), doctest::Contains("p.txt:1: unknown parameter 'robust.bogus'"));
-  CHECK_THROWS_WITH(parseFilterParams("\nrobust.mag_nis_gate = abc\n", "p.txt", untouched), doctest::Contains("p.txt:2:"));
-  CHECK_THROWS_WITH(parseFilterParams("robust.mag_nis_gate\n", "p.txt", untouched), doctest::Contains("expected 'name = value'"));
-  CHECK_THROWS_WITH(parseFilterParams("robust.accel_lowpass_s = -3\n", "p.txt", untouched), doctest::Contains("accel_lowpass_s"));
+  CHECK_THROWS_WITH(io::parseFilterParams("robust.bogus = 1\n", "p.txt", untouched), doctest::Contains("p.txt:1: unknown parameter 'robust.bogus'"));
+  CHECK_THROWS_WITH(io::parseFilterParams("\nrobust.mag_nis_gate = abc\n", "p.txt", untouched), doctest::Contains("p.txt:2:"));
+  CHECK_THROWS_WITH(io::parseFilterParams("robust.mag_nis_gate\n", "p.txt", untouched), doctest::Contains("expected 'name = value'"));
+  CHECK_THROWS_WITH(io::parseFilterParams("robust.accel_lowpass_s = -3\n", "p.txt", untouched), doctest::Contains("accel_lowpass_s"));
   CHECK(untouched.robust.mag_nis_gate == FilterConfig{}.robust.mag_nis_gate);  // nothing half-applied
 }

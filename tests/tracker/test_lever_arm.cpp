@@ -23,17 +23,17 @@ sim::MotionSpec spec(sim::Motion motion, sim::Speed speed, unsigned seed) {
   return s;
 }
 
-io::ArmRecording record(const sim::MotionSpec& s, const sim::SensorModelParams& sensors, const ArmGeometry& geometry) {
+ArmRecording record(const sim::MotionSpec& s, const sim::SensorModelParams& sensors, const ArmGeometry& geometry) {
   return sim::toRecording(sim::simulate(sim::ArmTrajectory(s), sensors, geometry, s.duration_s, s.seed));
 }
 
 // Ideal sensors, the case turned by yaw_deg about the bone's z (the hinge): the part of the
 // mounting the T-pose cannot see. mounting_error_deg is the angle, the axis is drawn per
 // seed, so the yaw is set on the recording instead: the IMU frame is rotated after the fact.
-io::ArmRecording yawedRecording(const sim::MotionSpec& s, double yaw_deg, sim::SensorModelParams sensors,
+ArmRecording yawedRecording(const sim::MotionSpec& s, double yaw_deg, sim::SensorModelParams sensors,
                                 const ArmGeometry& geometry) {
   sensors.mounting_error_deg = 0.0;
-  io::ArmRecording rec = record(s, sensors, geometry);
+  ArmRecording rec = record(s, sensors, geometry);
   // q_upperarm_from_imu = Rz(yaw): a vector v_upperarm reads Rz(yaw)⁻¹ v in the IMU frame.
   const Eigen::Quaterniond q_imu_from_upperarm(Eigen::AngleAxisd(-yaw_deg * kRadPerDeg, Eigen::Vector3d::UnitZ()));
   for (ImuSample& sample : rec.samples) {
@@ -57,7 +57,7 @@ TEST_CASE("lever arm: brisk motion recovers the case's yaw about the hinge, eith
         ArmGeometry geometry;
         geometry.side = side;
         sensors.imu_radial_offset_m = radial_m;
-        const io::ArmRecording rec =
+        const ArmRecording rec =
             yawedRecording(spec(sim::Motion::kShoulderFlexion, sim::Speed::kRapid, 3), yaw_deg, sensors, geometry);
         ArmTrackingParams params;
         params.geometry = geometry;
@@ -90,8 +90,8 @@ TEST_CASE("lever arm: the alignment brings the elbow closer to the truth on bris
   for (const auto motion : {sim::Motion::kReachUp, sim::Motion::kHyperflexionExtension}) {
     CAPTURE(sim::motionName(motion));
     sim::SensorModelParams sensors;
-    const io::ArmRecording brisk = yawedRecording(spec(motion, sim::Speed::kRapid, 5), 2.0, sensors, geometry);
-    const io::ArmRecording slow = yawedRecording(spec(motion, sim::Speed::kSlow, 5), 2.0, sensors, geometry);
+    const ArmRecording brisk = yawedRecording(spec(motion, sim::Speed::kRapid, 5), 2.0, sensors, geometry);
+    const ArmRecording slow = yawedRecording(spec(motion, sim::Speed::kSlow, 5), 2.0, sensors, geometry);
     ArmTrackingParams on, off;
     off.lever_arm_alignment = false;
     const double brisk_on = armErrors(trackRecording(brisk, on), brisk).elbow_rmse_m;
@@ -108,7 +108,7 @@ TEST_CASE("lever arm: the alignment brings the elbow closer to the truth on bris
 
 TEST_CASE("lever arm: a slow, weak fit is shrunk toward the T-pose's alignment") {
   const ArmGeometry geometry;
-  const io::ArmRecording rec =
+  const ArmRecording rec =
       yawedRecording(spec(sim::Motion::kFullElbowFlexion, sim::Speed::kSlow, 2), 2.0, sim::SensorModelParams{}, geometry);
   const ArmTrack track = trackRecording(rec, ArmTrackingParams{});
   REQUIRE(track.lever_arm);
@@ -126,7 +126,7 @@ TEST_CASE("lever arm: what is not a rotation about a fixed shoulder is refused, 
     sim::SensorModelParams sensors = sim::SensorModelParams::ideal();
     sensors.imu_lever_fraction = 0.0;
     sensors.imu_radial_offset_m = 0.0;
-    const io::ArmRecording rec = record(spec(sim::Motion::kReachForward, sim::Speed::kRapid, 1), sensors, geometry);
+    const ArmRecording rec = record(spec(sim::Motion::kReachForward, sim::Speed::kRapid, 1), sensors, geometry);
     ArmTrackingParams on, off;
     off.lever_arm_alignment = false;
     const ArmTrack track = trackRecording(rec, on);
@@ -140,7 +140,7 @@ TEST_CASE("lever arm: what is not a rotation about a fixed shoulder is refused, 
     }
   }
   SUBCASE("a sharp fit beyond max_yaw_rad (8°): the lever is not where the model puts it") {
-    const io::ArmRecording rec =
+    const ArmRecording rec =
         yawedRecording(spec(sim::Motion::kShoulderFlexion, sim::Speed::kRapid, 3), 15.0, sim::SensorModelParams::ideal(), geometry);
     const ArmTrack track = trackRecording(rec, ArmTrackingParams{});
     REQUIRE(track.lever_arm);
@@ -156,7 +156,7 @@ TEST_CASE("lever arm: what is not a rotation about a fixed shoulder is refused, 
   SUBCASE("a recording that is all T-pose: nothing after it to fit") {
     sim::MotionSpec s = spec(sim::Motion::kReachForward, sim::Speed::kRapid, 1);
     s.duration_s = 2.8;  // inside the 3 s still T-pose, past its 2 s window
-    const io::ArmRecording rec = record(s, sim::SensorModelParams{}, geometry);
+    const ArmRecording rec = record(s, sim::SensorModelParams{}, geometry);
     const ArmTrack track = trackRecording(rec, ArmTrackingParams{});
     // Shorter than the window, it has no T-pose to define G at all.
     s.duration_s = 1.5;
@@ -166,7 +166,7 @@ TEST_CASE("lever arm: what is not a rotation about a fixed shoulder is refused, 
     CHECK_FALSE(track.lever_arm->refusal.empty());
   }
   SUBCASE("--init accmag has no T-pose frame to turn: no fit is made") {
-    const io::ArmRecording rec = record(spec(sim::Motion::kReachForward, sim::Speed::kRapid, 1), sim::SensorModelParams{}, geometry);
+    const ArmRecording rec = record(spec(sim::Motion::kReachForward, sim::Speed::kRapid, 1), sim::SensorModelParams{}, geometry);
     ArmTrackingParams params;
     params.init = InitMode::kAccMag;
     CHECK_FALSE(trackRecording(rec, params).lever_arm.has_value());
@@ -176,7 +176,7 @@ TEST_CASE("lever arm: what is not a rotation about a fixed shoulder is refused, 
 TEST_CASE("lever arm: non-finite readings and gaps are skipped, not fitted") {
   const ArmGeometry geometry;
   sim::SensorModelParams sensors = sim::SensorModelParams::ideal();
-  io::ArmRecording rec = yawedRecording(spec(sim::Motion::kReachUp, sim::Speed::kRapid, 7), 1.5, sensors, geometry);
+  ArmRecording rec = yawedRecording(spec(sim::Motion::kReachUp, sim::Speed::kRapid, 7), 1.5, sensors, geometry);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (std::size_t i = 400; i < rec.samples.size(); i += 53) rec.samples[i].accel_sensor_mps2.x() = nan;
   for (std::size_t i = 450; i < rec.samples.size(); i += 71) rec.samples[i].gyro_sensor_rad_s.y() = nan;
@@ -191,9 +191,9 @@ TEST_CASE("lever arm: a calibrated gyro bias is removed once, not twice") {
   // The same recording with a constant added to every gyro reading, and that constant given as
   // the calibration profile's bias: the filter sees identical samples, and so must the fit.
   const ArmGeometry geometry;
-  const io::ArmRecording rec =
+  const ArmRecording rec =
       yawedRecording(spec(sim::Motion::kReachUp, sim::Speed::kRapid, 7), 1.5, sim::SensorModelParams{}, geometry);
-  io::ArmRecording offset = rec;
+  ArmRecording offset = rec;
   const Eigen::Vector3d bias_rad_s(0.02, -0.03, 0.01);
   for (ImuSample& sample : offset.samples) sample.gyro_sensor_rad_s += bias_rad_s;
   ArmTrackingParams calibrated;

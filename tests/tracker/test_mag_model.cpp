@@ -52,7 +52,7 @@ SuiteMeans suiteMeans(sim::BenchSuite suite) {
   SuiteMeans m;
   const auto trials = sim::benchSuite(suite, 2);
   for (const auto& trial : trials) {
-    const io::ArmRecording recording = sim::toRecording(sim::simulateTrial(trial, params.geometry));
+    const ArmRecording recording = sim::toRecording(sim::simulateTrial(trial, params.geometry));
     const ArmErrors e = armErrors(trackRecording(recording, params), recording);
     m.elbow_cm += 100.0 * e.elbow_rmse_m / static_cast<double>(trials.size());
     m.wrist_cm += 100.0 * e.wrist_rmse_m / static_cast<double>(trials.size());

@@ -14,7 +14,7 @@
 #include "armtracker/sim/arm_motion.hpp"
 #include "armtracker/sim/person.hpp"
 #include "armtracker/sim/sensor_model.hpp"
-#include "armtracker/sim/sensor_params_io.hpp"
+#include "armtracker/io/sensor_params_io.hpp"
 
 namespace {
 
@@ -416,7 +416,7 @@ TEST_CASE("sim: bad params and specs are rejected with the field named") {
 
 TEST_CASE("sim: sensor parameters from a file, and its mistakes named by line") {
   sim::SensorModelParams params;
-  sim::parseSensorParams("# UM7 with a worse gyro\ngyro_scale_error = 0.01\ngyro_quantise = 0\n"
+  armtracker::io::parseSensorParams("# UM7 with a worse gyro\ngyro_scale_error = 0.01\ngyro_quantise = 0\n"
                          "mag_disturbance = 10 5 30 0 -20\nmag_disturbance = 20 1 0 5 0\n",
                          "s.txt", params);
   CHECK(params.gyro_scale_error == 0.01);
@@ -424,10 +424,10 @@ TEST_CASE("sim: sensor parameters from a file, and its mistakes named by line") 
   REQUIRE(params.mag_disturbances.size() == 2);
   CHECK(params.mag_disturbances[0].field_G_ut == Vector3d(30, 0, -20));
   sim::SensorModelParams untouched;
-  CHECK_THROWS_WITH(sim::parseSensorParams("\nwarp_drive = 9\n", "s.txt", untouched), doctest::Contains("s.txt:2: unknown sensor parameter 'warp_drive'"));
-  CHECK_THROWS_WITH(sim::parseSensorParams("gyro_quantise = yes\n", "s.txt", untouched), doctest::Contains("expected 0 or 1"));
-  CHECK_THROWS_WITH(sim::parseSensorParams("mag_disturbance = 1 2 3\n", "s.txt", untouched), doctest::Contains("expected 'start_s duration_s|stays x y z [ramp_s]'"));
-  CHECK_THROWS_WITH(sim::parseSensorParams("rate_hz = -5\n", "s.txt", untouched), doctest::Contains("rate_hz"));
+  CHECK_THROWS_WITH(armtracker::io::parseSensorParams("\nwarp_drive = 9\n", "s.txt", untouched), doctest::Contains("s.txt:2: unknown sensor parameter 'warp_drive'"));
+  CHECK_THROWS_WITH(armtracker::io::parseSensorParams("gyro_quantise = yes\n", "s.txt", untouched), doctest::Contains("expected 0 or 1"));
+  CHECK_THROWS_WITH(armtracker::io::parseSensorParams("mag_disturbance = 1 2 3\n", "s.txt", untouched), doctest::Contains("expected 'start_s duration_s|stays x y z [ramp_s]'"));
+  CHECK_THROWS_WITH(armtracker::io::parseSensorParams("rate_hz = -5\n", "s.txt", untouched), doctest::Contains("rate_hz"));
   CHECK(untouched.mag_disturbances.empty());
 }
 

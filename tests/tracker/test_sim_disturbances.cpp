@@ -16,7 +16,7 @@
 #include "armtracker/sim/arm_motion.hpp"
 #include "armtracker/sim/bench_suites.hpp"
 #include "armtracker/sim/sensor_model.hpp"
-#include "armtracker/sim/sensor_params_io.hpp"
+#include "armtracker/io/sensor_params_io.hpp"
 
 namespace {
 
@@ -208,7 +208,7 @@ TEST_CASE("sim sway: the gyro integrates to the truth, the accelerometer feels t
 
 TEST_CASE("sim params file: a ramp as a 6th number, 'stays' as the duration, and their mistakes named by line and field") {
   sim::SensorModelParams params;
-  sim::parseSensorParams("mag_disturbance = 8 5 9 9 5\nmag_disturbance = 10 5 30 0 -20 1.5\n"
+  armtracker::io::parseSensorParams("mag_disturbance = 8 5 9 9 5\nmag_disturbance = 10 5 30 0 -20 1.5\n"
                          "mag_disturbance = 12 stays 0 20 0 2\n",
                          "s.txt", params);
   REQUIRE(params.mag_disturbances.size() == 3);
@@ -220,13 +220,13 @@ TEST_CASE("sim params file: a ramp as a 6th number, 'stays' as the duration, and
   CHECK(params.mag_disturbances[2].start_s == 12.0);
   CHECK(params.mag_disturbances[2].ramp_s == 2.0);
   sim::SensorModelParams untouched;
-  CHECK_THROWS_WITH(sim::parseSensorParams("\nmag_disturbance = 10 4 1 2 3 2.5\n", "s.txt", untouched),
+  CHECK_THROWS_WITH(armtracker::io::parseSensorParams("\nmag_disturbance = 10 4 1 2 3 2.5\n", "s.txt", untouched),
                     "s.txt:2: mag_disturbance.ramp_s = 2.5 s, expected a finite value in [0, 2] s");
-  CHECK_THROWS_WITH(sim::parseSensorParams("mag_disturbance = 10 forever 1 2 3\n", "s.txt", untouched),
+  CHECK_THROWS_WITH(armtracker::io::parseSensorParams("mag_disturbance = 10 forever 1 2 3\n", "s.txt", untouched),
                     doctest::Contains("s.txt:1: mag_disturbance: '10 forever 1 2 3', expected 'start_s duration_s|stays x y z [ramp_s]'"));
-  CHECK_THROWS_WITH(sim::parseSensorParams("mag_disturbance = 10 4 1 2 3 1 7\n", "s.txt", untouched),
+  CHECK_THROWS_WITH(armtracker::io::parseSensorParams("mag_disturbance = 10 4 1 2 3 1 7\n", "s.txt", untouched),
                     doctest::Contains("s.txt:1: mag_disturbance: '10 4 1 2 3 1 7'"));
-  CHECK_THROWS_WITH(sim::parseSensorParams("mag_disturbance = 10 stays 1 2 3 -1\n", "s.txt", untouched),
+  CHECK_THROWS_WITH(armtracker::io::parseSensorParams("mag_disturbance = 10 stays 1 2 3 -1\n", "s.txt", untouched),
                     doctest::Contains("s.txt:1: mag_disturbance.ramp_s = -1 s"));
   CHECK(untouched.mag_disturbances.empty());
 }

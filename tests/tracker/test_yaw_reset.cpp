@@ -73,13 +73,13 @@ TEST_CASE("yaw reset: OutputFrame zeroes the heading at the reset sample and kee
 }
 
 TEST_CASE("yaw reset: in a turned T-pose the heading error about the vertical drops to about 0, tilt kept to 1e-9") {
-  io::ArmRecording recording = test::turnedTPoseRecording(5);
+  ArmRecording recording = test::turnedTPoseRecording(5);
   ArmTrackingParams params;
   params.lever_arm_alignment = false;  // the reset alone turns G about the vertical
   const ArmTrack plain = trackRecording(recording, params);
   recording.yaw_reset_t_s = {test::kTurnedTPoseResetS};
   const ArmTrack reset = trackRecording(recording, params);
-  const std::vector<std::size_t> at = io::yawResetSamples(recording);
+  const std::vector<std::size_t> at = yawResetSamples(recording);
   REQUIRE(at.size() == 1);
   const std::size_t k = at.front();
   REQUIRE(reset.yaw_reset_indices == std::vector<std::size_t>{k});
@@ -124,30 +124,30 @@ TEST_CASE("yaw reset: in a turned T-pose the heading error about the vertical dr
 }
 
 TEST_CASE("yaw reset: a reset before G is fixed does nothing, one after the last sample applies to none") {
-  io::ArmRecording recording = test::turnedTPoseRecording(6);
+  ArmRecording recording = test::turnedTPoseRecording(6);
   ArmTrackingParams params;
   params.lever_arm_alignment = false;
   const ArmTrack plain = trackRecording(recording, params);
   recording.yaw_reset_t_s = {1.0, 99.0};
   const ArmTrack reset = trackRecording(recording, params);
-  CHECK(io::yawResetSamples(recording) == std::vector<std::size_t>{100});
+  CHECK(yawResetSamples(recording) == std::vector<std::size_t>{100});
   CHECK(reset.yaw_reset_indices.empty());
   CHECK(reset.q_G_from_upperarm.back().coeffs() == plain.q_G_from_upperarm.back().coeffs());
 }
 
 TEST_CASE("recording format: yaw_reset comment lines round-trip, old readers skip them, a malformed one names its line") {
-  io::ArmRecording recording = test::turnedTPoseRecording(2);
+  ArmRecording recording = test::turnedTPoseRecording(2);
   recording.samples.resize(300);
   recording.pot_raw.resize(300);
   recording.truth.resize(300);
   recording.yaw_reset_t_s = {1.234567890123, 0.5, 50.0};
   const auto file = std::filesystem::temp_directory_path() / "armtracker-yaw-reset-roundtrip.csv";
   io::writeArmRecording(file, recording);
-  const io::ArmRecording back = io::readArmRecording(file);
+  const ArmRecording back = io::readArmRecording(file);
   // Written in time order (each before the row it applies at), read in file order, exactly.
   CHECK(back.yaw_reset_t_s == std::vector<double>{0.5, 1.234567890123, 50.0});
   CHECK(back.samples.size() == 300);
-  CHECK(io::yawResetSamples(back) == io::yawResetSamples(recording));
+  CHECK(yawResetSamples(back) == yawResetSamples(recording));
   const std::string text = io::readCsvText(file);
   CHECK(text.find("# yaw_reset t_s=0.5\n") != std::string::npos);
   CHECK(text.find("# yaw_reset t_s=0.5\n0.5,") != std::string::npos);  // just before its sample's row

@@ -60,7 +60,7 @@ TEST_CASE("windowed NIS of true chi-square samples is consistent, scaled ones ar
 
 namespace {
 
-io::ArmRecording simulatedRecording(double mag_noise_ut, unsigned seed) {
+ArmRecording simulatedRecording(double mag_noise_ut, unsigned seed) {
   sim::MotionSpec motion;
   motion.motion = sim::Motion::kReachForward;
   motion.duration_s = 20.0;
@@ -77,8 +77,8 @@ TEST_CASE("auto-tune moves the heading noise toward the recording's magnetometer
   params.passes = 1;
   params.tuned = {tuning::TunedNoise::kMagHeadingNoise, tuning::TunedNoise::kAccelDirectionNoise};
   ArmTrackingParams tracking;
-  const io::ArmRecording quiet = simulatedRecording(0.2, 3);
-  const io::ArmRecording noisy = simulatedRecording(1.5, 3);
+  const ArmRecording quiet = simulatedRecording(0.2, 3);
+  const ArmRecording noisy = simulatedRecording(1.5, 3);
   const auto fit_quiet = tuning::autoTune(quiet, tracking, params);
   const auto fit_noisy = tuning::autoTune(noisy, tracking, params);
   std::printf("auto-tune (seed 3): quiet mag 0.2 uT -> heading noise %.4f rad, cost %.3f -> %.3f, rmse %.2f -> %.2f deg\n",
@@ -107,7 +107,7 @@ TEST_CASE("auto-tune rejects bad params and a recording that is too short, namin
   params.range_factor = 1.0;
   CHECK_THROWS_WITH_AS(tuning::autoTune(simulatedRecording(0.2, 1), tracking, params), doctest::Contains("range_factor"),
                        std::invalid_argument);
-  CHECK_THROWS_WITH_AS(tuning::autoTune(io::ArmRecording{}, tracking, {}), doctest::Contains("0 samples"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(tuning::autoTune(ArmRecording{}, tracking, {}), doctest::Contains("0 samples"), std::invalid_argument);
 }
 
 }  // namespace armtracker

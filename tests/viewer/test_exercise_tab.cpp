@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "armtracker/exercise/shared_session.hpp"
+#include "armtracker/pipeline/shared_exercise_session.hpp"
 #include "armtracker/sim/sensor_model.hpp"
 #include "armtracker/ui/patient_view.hpp"
 #include "armtracker/viewer/viewer_session.hpp"
@@ -198,7 +198,7 @@ TEST_CASE("exercise tab: a session ends by itself when its time is up, with no r
 TEST_CASE("exercise pause: the session's clock leaves the pause out, so a target's time limit does not run during it") {
   exercise::ExerciseConfig config;
   config.kind = exercise::ExerciseKind::kReach;
-  exercise::SharedExerciseSession shared(config);
+  pipeline::SharedExerciseSession shared(config);
   pipeline::ArmState state;
   state.status = pipeline::TrackingStatus::kTracking;
   state.q_G_from_upperarm = Eigen::Quaterniond::Identity();

@@ -42,7 +42,7 @@ TEST_CASE("window: Record to a folder that does not exist fails at once in red, 
   CHECK(said.find(take.string()) != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(take.string() + ".csv"));
   REQUIRE(std::filesystem::exists(take));
-  const io::ArmRecording recording = io::readArmRecording(take);
+  const ArmRecording recording = io::readArmRecording(take);
   // About 2 s at 100 Hz, and as many rows as the panel said.
   CHECK(recording.samples.size() > 150);
   CHECK(said.find("wrote " + std::to_string(recording.samples.size()) + " ") != std::string::npos);

@@ -54,7 +54,7 @@ ViewerSession::ViewerSession(pipeline::PipelineParams params, pipeline::Simulato
   params_.on_state = [on_state = recorder_.on_state, slot = exercise_slot_](const pipeline::ArmState& state,
                                                                              const pipeline::RawSample& sample) {
     if (on_state) on_state(state, sample);
-    std::shared_ptr<exercise::SharedExerciseSession> session;
+    std::shared_ptr<pipeline::SharedExerciseSession> session;
     {
       const std::lock_guard<std::mutex> lock(slot->mutex);
       session = slot->session;
@@ -435,14 +435,14 @@ void ViewerSession::applyRecordingEdits(const ui::RecordingEdits& e) {
 void ViewerSession::startExercise(const ui::ExerciseRequest& request) {
   ui::ExerciseRequest r = request;
   r.config.geometry = params_.tracking.geometry;  // the arm being tracked
-  std::shared_ptr<exercise::SharedExerciseSession> session;
+  std::shared_ptr<pipeline::SharedExerciseSession> session;
   std::string report_dir;
   try {
     if (!(r.duration_s >= 5.0 && r.duration_s <= 3600.0)) {
       throw std::invalid_argument("duration = " + std::to_string(r.duration_s) + " s, expected a value in [5, 3600]");
     }
     if (!r.patient_id.empty()) history::validatePatientId(r.patient_id);  // before the session, not at its end
-    session = std::make_shared<exercise::SharedExerciseSession>(r.config);  // validates; places the targets
+    session = std::make_shared<pipeline::SharedExerciseSession>(r.config);  // validates; places the targets
     if (!r.report_folder.empty()) {
       // Made now, so a folder that cannot be made is said at once, not after the session.
       std::filesystem::path dir = r.report_folder;

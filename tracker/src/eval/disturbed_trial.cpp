@@ -3,14 +3,13 @@
 #include <stdexcept>
 #include <vector>
 
-#include "armtracker/io/arm_recording.hpp"
 
 namespace armtracker::eval {
 
 namespace {
 
 struct TrackedTrial {
-  io::ArmRecording recording;
+  ArmRecording recording;
   ArmTrack track;
 };
 
@@ -36,7 +35,7 @@ DisturbedTrialResult evaluateDisturbedTrial(const sim::BenchTrial& trial, const 
   }
   std::vector<Eigen::Quaterniond> q_true;
   q_true.reserve(disturbed.recording.truth.size());
-  for (const io::ArmTruth& truth : disturbed.recording.truth) q_true.push_back(truth.q_G_from_upperarm);
+  for (const ArmTruth& truth : disturbed.recording.truth) q_true.push_back(truth.q_G_from_upperarm);
   DisturbedTrialResult out;
   out.errors = armErrors(disturbed.track, disturbed.recording);
   out.deflection = headingDeflection(disturbed.track.t_s, disturbed.track.q_G_from_upperarm,

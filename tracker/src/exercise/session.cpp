@@ -80,11 +80,6 @@ ExerciseSession::ExerciseSession(const ExerciseConfig& config) : config_(config)
   }
 }
 
-void ExerciseSession::update(const pipeline::ArmState& state) {
-  if (state.status != pipeline::TrackingStatus::kTracking) return;
-  update(ExerciseInput{state.t_s, state.q_G_from_upperarm, state.elbow_rad, state.elbow_G_m, state.wrist_G_m});
-}
-
 void ExerciseSession::update(const ExerciseInput& input) {
   if (!std::isfinite(input.t_s)) return;
   rom_.update(input);

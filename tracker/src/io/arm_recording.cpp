@@ -70,18 +70,6 @@ std::string yawResetLine(double t_s) {
   return line;
 }
 
-std::vector<std::size_t> yawResetSamples(const ArmRecording& recording) {
-  std::vector<std::size_t> indices;
-  for (const double t_s : recording.yaw_reset_t_s) {
-    const auto at = std::find_if(recording.samples.begin(), recording.samples.end(),
-                                 [t_s](const ImuSample& s) { return s.t_s >= t_s; });
-    if (at != recording.samples.end()) indices.push_back(static_cast<std::size_t>(at - recording.samples.begin()));
-  }
-  std::sort(indices.begin(), indices.end());
-  indices.erase(std::unique(indices.begin(), indices.end()), indices.end());
-  return indices;
-}
-
 void writeArmRecording(const std::filesystem::path& file, const ArmRecording& r) {
   const std::size_t n = r.samples.size();
   const auto check = [&](std::size_t size, const char* what) {

@@ -160,7 +160,7 @@ SourceResult SimulatorSource::next(RawSample& out, std::chrono::milliseconds tim
   out.imu = s.imu;
   out.pot_counts = static_cast<double>(s.pot_raw);
   out.restart = free && k_ == loop_first_k_;
-  out.truth = io::ArmTruth{s.truth.q_G_from_upperarm, s.truth.elbow_rad, s.truth.elbow_G_m, s.truth.wrist_G_m};
+  out.truth = ArmTruth{s.truth.q_G_from_upperarm, s.truth.elbow_rad, s.truth.elbow_G_m, s.truth.wrist_G_m};
   out.arrival_time = Clock::now();
   ++k_;
   ++stats_.frames_ok;
@@ -182,7 +182,7 @@ std::string SimulatorSource::describe() const {
 ReplaySource::ReplaySource(const std::filesystem::path& file, std::shared_ptr<ReplayControl> control, bool loop)
     : ReplaySource(io::readArmRecording(file), file.string(), std::move(control), loop) {}
 
-ReplaySource::ReplaySource(io::ArmRecording recording, std::string name, std::shared_ptr<ReplayControl> control,
+ReplaySource::ReplaySource(ArmRecording recording, std::string name, std::shared_ptr<ReplayControl> control,
                            bool loop)
     : recording_(std::move(recording)), name_(std::move(name)), control_(std::move(control)), loop_(loop) {
   if (!control_) control_ = std::make_shared<ReplayControl>();
@@ -192,7 +192,7 @@ ReplaySource::ReplaySource(io::ArmRecording recording, std::string name, std::sh
   }
   control_->duration_s_.store(recording_.samples.back().t_s - recording_.samples.front().t_s);
   yaw_reset_at_.assign(recording_.samples.size(), false);
-  for (const std::size_t i : io::yawResetSamples(recording_)) yaw_reset_at_[i] = true;
+  for (const std::size_t i : yawResetSamples(recording_)) yaw_reset_at_[i] = true;
   seen_seek_generation_ = control_->seek_generation_.load();
   if (validSpeed(control_->speed())) pacer_.setSpeed(control_->speed());
   stats_.connected = true;

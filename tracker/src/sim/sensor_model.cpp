@@ -362,8 +362,8 @@ std::vector<SimSample> simulate(const ArmTrajectory& trajectory, const SensorMod
   return samples;
 }
 
-io::ArmRecording toRecording(const std::vector<SimSample>& samples) {
-  io::ArmRecording out;
+ArmRecording toRecording(const std::vector<SimSample>& samples) {
+  ArmRecording out;
   out.samples.reserve(samples.size());
   out.pot_raw.reserve(samples.size());
   out.truth.reserve(samples.size());

@@ -143,11 +143,11 @@ Eigen::Quaterniond leverArmMounting(const calibration::LeverArmFit& fit, const E
   return Eigen::Quaterniond(Eigen::AngleAxisd(-fit.yaw_applied_rad, Eigen::Vector3d::UnitZ())) * q_arm_from_imu_tilt;
 }
 
-ArmTrack trackRecording(const io::ArmRecording& recording, const ArmTrackingParams& params) {
+ArmTrack trackRecording(const ArmRecording& recording, const ArmTrackingParams& params) {
   return trackRecording(recording, params, {});
 }
 
-ArmTrack trackRecording(const io::ArmRecording& recording, const ArmTrackingParams& params,
+ArmTrack trackRecording(const ArmRecording& recording, const ArmTrackingParams& params,
                         const std::function<void(std::size_t samples_done)>& on_progress) {
   const bool measured_angle = !recording.elbow_rad.empty();
   if (!measured_angle && recording.pot_raw.empty()) {
@@ -156,7 +156,7 @@ ArmTrack trackRecording(const io::ArmRecording& recording, const ArmTrackingPara
   // The live tracker over the samples: what a viewer connected from the first sample shows.
   ArmTracker tracker(params);
   const std::size_t n = recording.samples.size();
-  const std::vector<std::size_t> resets = io::yawResetSamples(recording);
+  const std::vector<std::size_t> resets = yawResetSamples(recording);
   auto next_reset = resets.begin();
   ArmTrack track;
   track.t_s.reserve(n);
@@ -215,14 +215,14 @@ ArmTrack trackRecording(const io::ArmRecording& recording, const ArmTrackingPara
   return track;
 }
 
-ArmErrors armErrors(const ArmTrack& track, const io::ArmRecording& recording) {
+ArmErrors armErrors(const ArmTrack& track, const ArmRecording& recording) {
   if (recording.truth.size() != track.t_s.size()) {
     throw std::invalid_argument("armErrors: the recording has no truth for every sample");
   }
   ArmErrors e;
   double elbow_sq = 0.0, wrist_sq = 0.0, orientation_sq = 0.0, angle_sq = 0.0;
   for (std::size_t i = 0; i < track.t_s.size(); ++i) {
-    const io::ArmTruth& truth = recording.truth[i];
+    const ArmTruth& truth = recording.truth[i];
     if (!truth.q_G_from_upperarm.coeffs().allFinite()) continue;
     elbow_sq += (track.elbow_G_m[i] - truth.elbow_G_m).squaredNorm();
     wrist_sq += (track.wrist_G_m[i] - truth.wrist_G_m).squaredNorm();

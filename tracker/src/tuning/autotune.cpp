@@ -18,7 +18,7 @@ auto& field(Params& params, TunedNoise noise) {
   throw std::invalid_argument("unknown TunedNoise");
 }
 
-std::optional<double> orientationRmse(const io::ArmRecording& recording, ArmTrackingParams tracking,
+std::optional<double> orientationRmse(const ArmRecording& recording, ArmTrackingParams tracking,
                                       const RobustUkfParams& robust) {
   if (recording.truth.empty() || tracking.filter_name != "robust") return std::nullopt;
   tracking.filters.robust = robust;
@@ -52,7 +52,7 @@ void AutoTuneParams::validate() const {
   }
 }
 
-NisSummary evaluateNis(const io::ArmRecording& recording, const RobustUkfParams& params, double skip_initial_s) {
+NisSummary evaluateNis(const ArmRecording& recording, const RobustUkfParams& params, double skip_initial_s) {
   RobustUkfParams run = params;
   run.init_mode = InitMode::kAccMag;
   RobustUkf filter(run);
@@ -87,7 +87,7 @@ NisSummary evaluateNis(const io::ArmRecording& recording, const RobustUkfParams&
   return s;
 }
 
-AutoTuneResult autoTune(const io::ArmRecording& recording, const ArmTrackingParams& tracking, const AutoTuneParams& params) {
+AutoTuneResult autoTune(const ArmRecording& recording, const ArmTrackingParams& tracking, const AutoTuneParams& params) {
   params.validate();
   tracking.filters.robust.validate();
   if (recording.samples.size() < 2) {

@@ -1,7 +1,7 @@
 #pragma once
 // What every exercise reads per sample: the tracked arm in the paper's frame G
-// (arm_kinematics.hpp, body_model.hpp), as the live pipeline publishes it (pipeline::ArmState)
-// and trackRecording returns it (ArmTrack).
+// (arm_kinematics.hpp, body_model.hpp), as the live pipeline publishes it (pipeline::ArmState,
+// fed in by pipeline/shared_exercise_session.hpp) and trackRecording returns it (ArmTrack).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 

@@ -16,7 +16,6 @@
 #include "armtracker/exercise/path_following.hpp"
 #include "armtracker/exercise/range_of_motion.hpp"
 #include "armtracker/exercise/reach.hpp"
-#include "armtracker/pipeline/arm_state.hpp"
 
 namespace armtracker::exercise {
 
@@ -129,8 +128,6 @@ class ExerciseSession {
  public:
   explicit ExerciseSession(const ExerciseConfig& config);  // validates (std::invalid_argument)
   void update(const ExerciseInput& input);
-  // A pipeline state: only kTracking states count (the T-pose window and a lost link do not).
-  void update(const pipeline::ArmState& state);
   // Reach: every target has been touched or missed. Others never finish on their own.
   bool finished() const;
   const std::vector<ExerciseSampleRecord>& samples() const { return samples_; }

@@ -1,7 +1,6 @@
 #pragma once
 // Filters by name, with their parameters from one config: what the command line, the
 // benchmarks and the live pipeline use.
-#include <filesystem>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -38,13 +37,5 @@ std::vector<std::string> filterNames();
 
 // Throws std::invalid_argument listing the known names for an unknown one.
 std::unique_ptr<OrientationFilter> makeFilter(std::string_view name, const FilterConfig& config);
-
-// Reads `section.field = value` lines (# comments, blank lines allowed) into config, e.g.
-//   robust.mag_heading_noise_rad = 0.1
-//   paper.unscented.alpha = 0.001
-// Throws std::runtime_error "FILE:LINE: ..." naming an unknown key or a bad value; the
-// params are validated afterwards as a whole.
-void loadFilterParams(const std::filesystem::path& file, FilterConfig& config);
-void parseFilterParams(std::string_view text, std::string_view display_name, FilterConfig& config);
 
 }  // namespace armtracker

@@ -1,5 +1,5 @@
 #pragma once
-// The project's recording format: one CSV row per sample of the arm tracker, the same columns
+// The project's recording format (the ArmRecording of tracking/arm_recording.hpp as a file): one CSV row per sample of the arm tracker, the same columns
 // for simulated and (later) live recordings.
 //
 //   t                          s, sample time
@@ -20,7 +20,7 @@
 // a recording without resets:
 //   # yaw_reset t_s=12.34
 // anywhere after the header; t_s is on the t column's clock, written exactly (appendCsvNumber).
-// The reset applies at the first sample with t ≥ t_s (yawResetSamples); the writers put the
+// The reset applies at the first sample with t ≥ t_s (yawResetSamples, tracking/arm_recording.hpp); the writers put the
 // line just before that sample's row.
 #include <Eigen/Geometry>
 #include <cstddef>
@@ -30,31 +30,12 @@
 #include <vector>
 
 #include "armtracker/io/imu_csv.hpp"
+#include "armtracker/tracking/arm_recording.hpp"
 
 namespace armtracker::io {
 
-struct ArmTruth {
-  Eigen::Quaterniond q_G_from_upperarm = Eigen::Quaterniond::Identity();
-  double elbow_rad = 0.0;
-  Eigen::Vector3d elbow_G_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d wrist_G_m = Eigen::Vector3d::Zero();
-};
-
-struct ArmRecording {
-  std::vector<ImuSample> samples;
-  std::vector<int> pot_raw;          // one per sample, or empty
-  std::vector<double> elbow_rad;     // measured flexion, one per sample, or empty
-  std::vector<ArmTruth> truth;       // one per sample, or empty (all truth columns or none)
-  // Times of the yaw resets, s on the t column's clock, in file order; empty = none.
-  std::vector<double> yaw_reset_t_s;
-};
-
 // The comment line of a yaw reset at t_s, with its '\n': "# yaw_reset t_s=12.34\n".
 std::string yawResetLine(double t_s);
-
-// The samples at which the recording's yaw resets apply, ascending, each once: for each time,
-// the first sample with t ≥ it; a time after the last sample applies to none.
-std::vector<std::size_t> yawResetSamples(const ArmRecording& recording);
 
 // Throws std::invalid_argument if the per-sample vectors that are not empty differ in length
 // from samples, and std::runtime_error naming the file if it cannot be written.

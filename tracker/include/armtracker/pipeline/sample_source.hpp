@@ -49,7 +49,7 @@ struct RawSample {
   Clock::time_point arrival_time{};     // when the sample (its last byte) reached this process
   // What the arm really did, where the source knows it (the simulator; a replayed recording
   // with truth columns), in the T-pose frame G: for the error plots against the estimate.
-  std::optional<io::ArmTruth> truth;
+  std::optional<ArmTruth> truth;
 };
 
 // Counters a source keeps about its input (device/link_stats.hpp).
@@ -204,18 +204,18 @@ class ReplaySource final : public SampleSource {
   // Reads the recording (throws io::CsvError naming the file, line and column). `loop`
   // replays it again from the start when it ends, instead of reporting kEnd.
   ReplaySource(const std::filesystem::path& file, std::shared_ptr<ReplayControl> control, bool loop = false);
-  ReplaySource(io::ArmRecording recording, std::string name, std::shared_ptr<ReplayControl> control, bool loop = false);
+  ReplaySource(ArmRecording recording, std::string name, std::shared_ptr<ReplayControl> control, bool loop = false);
   SourceResult next(RawSample& out, std::chrono::milliseconds timeout) override;
   LinkStats linkStats() const override { return stats_; }
   std::string describe() const override { return "replay " + name_; }
 
  private:
-  io::ArmRecording recording_;
+  ArmRecording recording_;
   std::string name_;
   std::shared_ptr<ReplayControl> control_;
   bool loop_;
   std::size_t position_ = 0;
-  // Per sample: the file records a yaw reset there (io::yawResetSamples).
+  // Per sample: the file records a yaw reset there (yawResetSamples).
   std::vector<bool> yaw_reset_at_;
   std::uint64_t seen_seek_generation_ = 0;
   // After a seek: deliver unpaced up to this recording time.

@@ -28,7 +28,7 @@
 #include <string_view>
 #include <vector>
 
-#include "armtracker/io/arm_recording.hpp"
+#include "armtracker/tracking/arm_recording.hpp"
 #include "armtracker/kinematics/arm_kinematics.hpp"
 #include "armtracker/sensors/imu_sample.hpp"
 #include "armtracker/sim/arm_motion.hpp"
@@ -250,7 +250,7 @@ Eigen::Vector3d specificForce_G_mps2(const ArmTrajectory& trajectory, const Eige
 
 // The samples as a recording in the project's format (readings, pot_raw and the truth), as
 // `armtracker simulate` writes it and the tracking reads it.
-io::ArmRecording toRecording(const std::vector<SimSample>& samples);
+ArmRecording toRecording(const std::vector<SimSample>& samples);
 
 // The earth's field in G, µT: mag_field_ut at mag_dip_deg below the horizontal, its
 // horizontal part toward mag_north_heading_deg (the fields' comments).

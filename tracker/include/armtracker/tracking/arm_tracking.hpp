@@ -15,7 +15,7 @@
 #include "armtracker/calibration/potentiometer.hpp"
 #include "armtracker/calibration/tpose.hpp"
 #include "armtracker/filter/filter_factory.hpp"
-#include "armtracker/io/arm_recording.hpp"
+#include "armtracker/tracking/arm_recording.hpp"
 #include "armtracker/kinematics/arm_kinematics.hpp"
 
 namespace armtracker {
@@ -173,9 +173,9 @@ class OutputFrame {
 
 // Throws std::invalid_argument if the recording has neither elbow_deg nor pot_raw, and
 // NoTPoseError when, with kTPose, no window of tpose_alignment_s is a still T-pose. The
-// recording's yaw resets (io::yawResetSamples) re-align G's heading from their sample on
+// recording's yaw resets (yawResetSamples) re-align G's heading from their sample on
 // (OutputFrame::resetHeading); one before the sample that fixes G does nothing, as live.
-ArmTrack trackRecording(const io::ArmRecording& recording, const ArmTrackingParams& params);
+ArmTrack trackRecording(const ArmRecording& recording, const ArmTrackingParams& params);
 
 struct ArmErrors {
   double elbow_rmse_m = 0.0;
@@ -186,6 +186,6 @@ struct ArmErrors {
 };
 
 // Over every sample with truth. Throws std::invalid_argument if the recording has no truth.
-ArmErrors armErrors(const ArmTrack& track, const io::ArmRecording& recording);
+ArmErrors armErrors(const ArmTrack& track, const ArmRecording& recording);
 
 }  // namespace armtracker

@@ -13,7 +13,7 @@ inline constexpr std::size_t kTrackProgressSamples = 1000;
 
 // trackRecording(recording, params), calling on_progress with the samples the filter has been
 // through every kTrackProgressSamples and at the end.
-ArmTrack trackRecording(const io::ArmRecording& recording, const ArmTrackingParams& params,
+ArmTrack trackRecording(const ArmRecording& recording, const ArmTrackingParams& params,
                         const std::function<void(std::size_t samples_done)>& on_progress);
 
 }  // namespace armtracker

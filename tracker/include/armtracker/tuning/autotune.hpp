@@ -49,7 +49,7 @@ struct NisSummary {
   double cost = 0.0;        // J above; a sensor without samples adds nothing
 };
 // Runs the robust filter (east-north-up initialisation) over the recording's IMU samples.
-NisSummary evaluateNis(const io::ArmRecording& recording, const RobustUkfParams& params, double skip_initial_s);
+NisSummary evaluateNis(const ArmRecording& recording, const RobustUkfParams& params, double skip_initial_s);
 
 struct AutoTuneResult {
   RobustUkfParams params;     // the start params with the tuned noises replaced
@@ -60,7 +60,7 @@ struct AutoTuneResult {
   int evaluations = 0;        // filter runs of the search
 };
 // Throws std::invalid_argument for bad params or a recording with fewer than 2 samples.
-AutoTuneResult autoTune(const io::ArmRecording& recording, const ArmTrackingParams& tracking,
+AutoTuneResult autoTune(const ArmRecording& recording, const ArmTrackingParams& tracking,
                         const AutoTuneParams& params = {});
 
 }  // namespace armtracker::tuning

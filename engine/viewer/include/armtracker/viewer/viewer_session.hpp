@@ -19,7 +19,7 @@
 
 #include "armtracker/calibration/wizard.hpp"
 #include "armtracker/device/virtual_device.hpp"
-#include "armtracker/exercise/shared_session.hpp"
+#include "armtracker/pipeline/shared_exercise_session.hpp"
 #include "armtracker/io/arm_recording.hpp"
 #include "armtracker/pipeline/pipeline.hpp"
 #include "armtracker/pipeline/sample_source.hpp"
@@ -111,7 +111,7 @@ class ViewerSession {
   std::shared_ptr<pipeline::ReplayControl> replay_control_ = std::make_shared<pipeline::ReplayControl>();
   // The simulator's person, cued from the wizard's step in views().
   std::shared_ptr<pipeline::SimulatedPersonControl> person_control_ = std::make_shared<pipeline::SimulatedPersonControl>();
-  std::optional<io::ArmRecording> recording_;  // the replayed file (auto-tune)
+  std::optional<ArmRecording> recording_;  // the replayed file (auto-tune)
   std::unique_ptr<device::VirtualDevice> virtual_device_;
   std::thread streamer_;
   std::atomic<bool> stop_streaming_{false};
@@ -129,10 +129,10 @@ class ViewerSession {
   // slot holds (every published state, PipelineParams::on_state); the UI thread swaps it.
   struct ExerciseSlot {
     std::mutex mutex;
-    std::shared_ptr<exercise::SharedExerciseSession> session;
+    std::shared_ptr<pipeline::SharedExerciseSession> session;
   };
   std::shared_ptr<ExerciseSlot> exercise_slot_ = std::make_shared<ExerciseSlot>();
-  std::shared_ptr<exercise::SharedExerciseSession> exercise_;  // the running or last session
+  std::shared_ptr<pipeline::SharedExerciseSession> exercise_;  // the running or last session
   ui::ExercisePhase exercise_phase_ = ui::ExercisePhase::kIdle;
   ui::ExerciseRequest exercise_request_;
   std::uint64_t exercise_sessions_ = 0;

@@ -1,7 +1,8 @@
 #pragma once
-// An ExerciseSession shared between the pipeline's worker thread, which feeds it every
-// published state (PipelineParams::on_state, so no sample is skipped whatever the frame
-// rate), and the render thread, which reads the overlay once per frame. A mutex guards it:
+// An ExerciseSession (exercise/session.hpp) shared between the pipeline's worker thread, which
+// feeds it every published state (PipelineParams::on_state, so no sample is skipped whatever
+// the frame rate), and the render thread, which reads the overlay once per frame. Only
+// kTracking states are scored: the T-pose window and a lost link are not exercise. A mutex guards it:
 // update() costs microseconds (a windowed path search, a few comparisons), far below the
 // 10 ms between samples, and overlay() copies a few markers and the path.
 //
@@ -13,13 +14,14 @@
 #include <optional>
 
 #include "armtracker/exercise/session.hpp"
+#include "armtracker/pipeline/arm_state.hpp"
 
-namespace armtracker::exercise {
+namespace armtracker::pipeline {
 
 class SharedExerciseSession {
  public:
-  explicit SharedExerciseSession(const ExerciseConfig& config) : session_(config) {}
-  void update(const pipeline::ArmState& state) {
+  explicit SharedExerciseSession(const exercise::ExerciseConfig& config) : session_(config) {}
+  void update(const ArmState& state) {
     const std::lock_guard<std::mutex> lock(mutex_);
     if (paused_) return;
     if (paused_after_t_s_) {
@@ -29,9 +31,9 @@ class SharedExerciseSession {
     }
     if (last_t_s_) last_step_s_ = state.t_s - *last_t_s_;
     last_t_s_ = state.t_s;
-    pipeline::ArmState shifted = state;
-    shifted.t_s -= pause_total_s_;
-    session_.update(shifted);
+    if (state.status != TrackingStatus::kTracking) return;
+    session_.update(exercise::ExerciseInput{state.t_s - pause_total_s_, state.q_G_from_upperarm, state.elbow_rad,
+                                            state.elbow_G_m, state.wrist_G_m});
   }
   void setPaused(bool paused) {
     const std::lock_guard<std::mutex> lock(mutex_);
@@ -42,37 +44,36 @@ class SharedExerciseSession {
     const std::lock_guard<std::mutex> lock(mutex_);
     return paused_;
   }
-  ExerciseProgress progress() const {
+  exercise::ExerciseProgress progress() const {
     const std::lock_guard<std::mutex> lock(mutex_);
     return session_.progress();
   }
-  ExerciseOverlay overlay() const {
+  exercise::ExerciseOverlay overlay() const {
     const std::lock_guard<std::mutex> lock(mutex_);
     return session_.overlay();
   }
-  std::vector<RomGauge> gauges() const {
+  std::vector<exercise::RomGauge> gauges() const {
     const std::lock_guard<std::mutex> lock(mutex_);
     return session_.gauges();
   }
-  ExerciseSummary summary() const {
+  exercise::ExerciseSummary summary() const {
     const std::lock_guard<std::mutex> lock(mutex_);
     return session_.summary();
   }
   // A copy of the whole session (every logged sample) for the report at the end.
-  ExerciseSession snapshot() const {
+  exercise::ExerciseSession snapshot() const {
     const std::lock_guard<std::mutex> lock(mutex_);
     return session_;
   }
 
  private:
   mutable std::mutex mutex_;
-  ExerciseSession session_;
+  exercise::ExerciseSession session_;
   bool paused_ = false;
   std::optional<double> last_t_s_;          // the newest state fed, in the source's time
   std::optional<double> paused_after_t_s_;  // set by a pause, cleared by the next state fed
   double last_step_s_ = 0.0;                // the sample period before the pause
   double pause_total_s_ = 0.0;              // subtracted from every state's time
-
 };
 
-}  // namespace armtracker::exercise
+}  // namespace armtracker::pipeline

@@ -2,7 +2,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "armtracker/filter/filter_factory.hpp"
+#include "armtracker/io/filter_params_io.hpp"
 #include "armtracker/io/key_value.hpp"
 #include "armtracker/io/text_file.hpp"
 
@@ -64,6 +64,8 @@ FieldMap fieldsOf(FilterConfig& c) {
 
 }  // namespace
 
+namespace io {
+
 void parseFilterParams(std::string_view text, std::string_view display_name, FilterConfig& config) {
   FilterConfig edited = config;
   const FieldMap fields = fieldsOf(edited);
@@ -89,5 +91,7 @@ void parseFilterParams(std::string_view text, std::string_view display_name, Fil
 void loadFilterParams(const std::filesystem::path& file, FilterConfig& config) {
   parseFilterParams(io::readTextFile(file), file.string(), config);
 }
+
+}  // namespace io
 
 }  // namespace armtracker

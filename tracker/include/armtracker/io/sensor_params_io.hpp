@@ -14,9 +14,9 @@
 
 #include "armtracker/sim/sensor_model.hpp"
 
-namespace armtracker::sim {
+namespace armtracker::io {
 
-void parseSensorParams(std::string_view text, std::string_view display_name, SensorModelParams& params);
-void loadSensorParams(const std::filesystem::path& file, SensorModelParams& params);
+void parseSensorParams(std::string_view text, std::string_view display_name, sim::SensorModelParams& params);
+void loadSensorParams(const std::filesystem::path& file, sim::SensorModelParams& params);
 
-}  // namespace armtracker::sim
+}  // namespace armtracker::io

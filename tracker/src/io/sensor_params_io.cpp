@@ -1,4 +1,4 @@
-#include "armtracker/sim/sensor_params_io.hpp"
+#include "armtracker/io/sensor_params_io.hpp"
 
 #include <map>
 #include <sstream>
@@ -9,7 +9,10 @@
 #include "armtracker/io/key_value.hpp"
 #include "armtracker/io/text_file.hpp"
 
-namespace armtracker::sim {
+namespace armtracker::io {
+
+using sim::MagDisturbance;
+using sim::SensorModelParams;
 
 namespace {
 
@@ -105,4 +108,4 @@ void loadSensorParams(const std::filesystem::path& file, SensorModelParams& para
   parseSensorParams(io::readTextFile(file), file.string(), params);
 }
 
-}  // namespace armtracker::sim
+}  // namespace armtracker::io
