@@ -11,6 +11,7 @@
 #include <string>
 
 #include "armtracker/device/virtual_device.hpp"
+#include "armtracker/sim/device_stream.hpp"
 #include "armtracker/sim/arm_motion.hpp"
 #include "cli_errors.hpp"
 #include "commands.hpp"
@@ -51,7 +52,7 @@ struct VirtualDeviceArgs {
 };
 
 int runVirtualDevice(const VirtualDeviceArgs& args) {
-  device::StreamParams stream;
+  sim::StreamParams stream;
   device::LinkFaults faults;
   try {
     stream.motion.motion = sim::parseMotion(args.motion.value_or("reach_forward"));
@@ -85,7 +86,7 @@ int runVirtualDevice(const VirtualDeviceArgs& args) {
                  stream.um7.firmware.c_str(), stream.um7.baud, device::um7::broadcastName(stream.um7.broadcast),
                  static_cast<unsigned>(stream.um7.rate_hz), stream.um7.single_registers ? " as single registers" : "");
   }
-  const std::uint64_t generated = device::streamSimulation(device, stream, g_stop);
+  const std::uint64_t generated = sim::streamSimulation(device, stream, g_stop);
   const device::VirtualDeviceStats& st = device.stats();
   std::fprintf(stderr,
                "virtual device: %llu frames generated, %llu sent, %llu lost (fault), %llu unsent (unplugged or no "

@@ -89,7 +89,7 @@ pipeline::DeviceSourceParams deviceSource(const DeviceArgs& args, const std::str
   return source;
 }
 
-void virtualDevice(const DeviceArgs& args, bool single_registers, device::StreamParams& stream) {
+void virtualDevice(const DeviceArgs& args, bool single_registers, sim::StreamParams& stream) {
   stream.protocol = protocol(args);
   if (stream.protocol != device::WireProtocol::kUm7 && single_registers) {
     throw UsageError("--um7-single-registers goes with --protocol um7");

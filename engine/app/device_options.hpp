@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "armtracker/device/virtual_device.hpp"
+#include "armtracker/sim/device_stream.hpp"
 #include "armtracker/pipeline/device_source.hpp"
 
 namespace armtracker::cli {
@@ -30,6 +31,6 @@ pipeline::DeviceSourceParams deviceSource(const DeviceArgs& args, const std::str
 
 // virtual-device: the protocol and the virtual UM7's power-up configuration (the options above,
 // `single_registers` from its --um7-single-registers).
-void virtualDevice(const DeviceArgs& args, bool single_registers, device::StreamParams& stream);
+void virtualDevice(const DeviceArgs& args, bool single_registers, sim::StreamParams& stream);
 
 }  // namespace armtracker::cli

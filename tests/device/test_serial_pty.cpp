@@ -13,12 +13,15 @@
 #include "armtracker/device/link_decoder.hpp"
 #include "armtracker/device/serial_port.hpp"
 #include "armtracker/device/virtual_device.hpp"
+#include "armtracker/sim/device_stream.hpp"
 #include "armtracker/math/so3.hpp"
 #include "armtracker/pipeline/device_source.hpp"
 #include "armtracker/pipeline/pipeline.hpp"
 
 using namespace armtracker;
 using namespace armtracker::device;
+using armtracker::sim::streamSimulation;
+using armtracker::sim::StreamParams;
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 

@@ -11,9 +11,9 @@ set(ARMTRACKER_LAYERS
   "calibration"              # T-pose, potentiometer, gyro, magnetometer, lever arm
   "tracking"                 # ArmTracker: the one tracking path; ArmRecording, ArmTrack
   "exercise"                 # exercises scored on the tracked arm
-  "sim"                      # the simulator (arm, sensors, patient)
+  "device"                   # the UM7, the Wixel link, the virtual device's pty
+  "sim"                      # the simulator (arm, sensors, patient), streamed to a virtual device
   "io"                       # files and formats of all the above
-  "device"                   # the UM7 and the Wixel link, the virtual device
   "pipeline"                 # threads, sources, published states
   "stream export tuning eval")  # what is built on the pipeline and the tracker
 

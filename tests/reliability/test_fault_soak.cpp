@@ -21,6 +21,7 @@
 
 #include "armtracker/device/raw_scaling.hpp"
 #include "armtracker/device/virtual_device.hpp"
+#include "armtracker/sim/device_stream.hpp"
 #include "armtracker/pipeline/device_source.hpp"
 #include "armtracker/pipeline/pipeline.hpp"
 #include "armtracker/sim/sensor_model.hpp"
@@ -28,6 +29,7 @@
 
 using namespace armtracker;
 using namespace armtracker::device;
+using armtracker::sim::linkSampleFromSim;
 using namespace std::chrono_literals;
 
 namespace {

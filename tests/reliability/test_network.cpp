@@ -21,6 +21,7 @@
 #include <thread>
 
 #include "armtracker/device/virtual_device.hpp"
+#include "armtracker/sim/device_stream.hpp"
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
@@ -59,10 +60,10 @@ std::string boundSockets(const std::set<std::string>& inodes) {
 
 TEST_CASE("network: a running `track --device` binds no TCP or UDP port") {
   armtracker::device::VirtualDevice device;
-  armtracker::device::StreamParams stream;
+  armtracker::sim::StreamParams stream;
   stream.seconds = 6.0;
   std::atomic<bool> stop{false};
-  std::thread streamer([&] { armtracker::device::streamSimulation(device, stream, stop); });
+  std::thread streamer([&] { armtracker::sim::streamSimulation(device, stream, stop); });
   const fs::path out = fs::temp_directory_path() / ("armtracker-net-" + std::to_string(::getpid()) + ".csv");
   const pid_t child = ::fork();
   REQUIRE(child >= 0);

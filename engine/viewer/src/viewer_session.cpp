@@ -14,6 +14,7 @@
 #include "armtracker/history/history.hpp"
 #include "armtracker/math/so3.hpp"
 #include "armtracker/pipeline/device_source.hpp"
+#include "armtracker/sim/device_stream.hpp"
 #include "armtracker/ui/config_store.hpp"
 
 namespace armtracker::viewer {
@@ -99,14 +100,14 @@ pipeline::SourceFactory ViewerSession::factoryFor(const ui::SourceRequest& reque
       // A pty that streams the simulator as link frames (device/virtual_device.hpp), read
       // back through the real serial path: the whole device chain without hardware.
       virtual_device_ = std::make_unique<device::VirtualDevice>();
-      device::StreamParams stream;
+      sim::StreamParams stream;
       stream.protocol = request.device.protocol;
       stream.motion = simulator_.motion;
       stream.geometry = simulator_.geometry;
       stream.seconds = 3600.0;
       streamer_ = std::thread([this, stream] {
         try {
-          device::streamSimulation(*virtual_device_, stream, stop_streaming_);
+          sim::streamSimulation(*virtual_device_, stream, stop_streaming_);
         } catch (const std::exception& e) {
           std::fprintf(stderr, "viewer: virtual device stopped: %s\n", e.what());
         }

@@ -20,9 +20,6 @@
 #include "armtracker/device/raw_scaling.hpp"
 #include "armtracker/device/um7_protocol.hpp"
 #include "armtracker/device/virtual_um7.hpp"
-#include "armtracker/kinematics/arm_kinematics.hpp"
-#include "armtracker/sim/arm_motion.hpp"
-#include "armtracker/sim/sensor_model.hpp"
 #include "armtracker_link.h"
 
 namespace armtracker::device {
@@ -105,33 +102,5 @@ class VirtualDevice {
 // What goes over the wire: the tracker link (the arm's Wixel: IMU + potentiometer), or the
 // UM7's own packets (a UM7 on a USB-serial adapter: all-raw batches, no potentiometer).
 enum class WireProtocol { kTrackerLink, kUm7 };
-
-// What the virtual tracker streams: the simulator's motion as link frames in real time.
-struct StreamParams {
-  WireProtocol protocol = WireProtocol::kTrackerLink;
-  VirtualUm7Params um7{};  // kUm7: the virtual UM7's power-up configuration
-  sim::MotionSpec motion{};
-  sim::SensorModelParams sensors{};
-  ArmGeometry geometry{};
-  RawScalingParams scaling{};
-  double seconds = 30.0;  // length of the simulated motion, s; (0, 1e5]
-  double speed = 1.0;     // real-time factor; (0, 1000]
-  // First tracker time stamp, µs: a value near 2^32 exercises the wrap. Default 0.
-  std::uint32_t first_stamp_us = 0;
-  // Every `unplug_every_s` of streaming (0 = never), unplug for `unplug_for_s`, then replug.
-  double unplug_every_s = 0.0;
-  double unplug_for_s = 1.0;
-  void validate() const;
-};
-
-// The link sample for one simulated sample (sequence and stamp from the caller).
-atl_sample_t linkSampleFromSim(const sim::SimSample& sample, std::uint16_t sequence, std::uint32_t stamp_us,
-                               const RawScalingParams& scaling);
-
-// Streams until the motion ends or `stop` becomes true; returns the number of frames
-// generated (sent or not). Throws std::invalid_argument for bad params. As a UM7 it answers
-// the host between samples, and an unplug is a power cycle (the configuration comes back
-// from the virtual UM7's flash).
-std::uint64_t streamSimulation(VirtualDevice& device, const StreamParams& params, const std::atomic<bool>& stop);
 
 }  // namespace armtracker::device
