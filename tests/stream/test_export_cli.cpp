@@ -2,6 +2,7 @@
 // exported as BVH, angles and glTF; the tracking options as track takes them; bad input gives
 // the documented exit status and message.
 #include <doctest/doctest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <sstream>
@@ -24,8 +25,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// One folder per process: ctest runs each case in its own process, two at a time, and they
+// write files of the same names (a case reading the recording another is rewriting fails).
 fs::path scratchDir() {
-  const fs::path dir = fs::path(ARMTRACKER_BINARY_DIR) / "stream_test_files";
+  const fs::path dir = fs::path(ARMTRACKER_BINARY_DIR) / "stream_test_files" / ("export-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir;
 }
