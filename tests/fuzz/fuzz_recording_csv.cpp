@@ -30,12 +30,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const char c : text) lines += c == '\n' ? 1 : 0;
   const auto named = [&](const CsvError& e) { check(e.file() == kName && e.line() <= lines); };
   try {
-    const ArmRecording r = parseArmRecording(text, kName);
+    const armtracker::ArmRecording r = parseArmRecording(text, kName);
     check(r.pot_raw.empty() || r.pot_raw.size() == r.samples.size());
     check(r.elbow_rad.empty() || r.elbow_rad.size() == r.samples.size());
     check(r.truth.empty() || r.truth.size() == r.samples.size());
     for (const int pot : r.pot_raw) check(pot >= 0 && pot <= 65535);
-    for (const ArmTruth& truth : r.truth) {
+    for (const armtracker::ArmTruth& truth : r.truth) {
       if (truth.q_G_from_upperarm.coeffs().allFinite()) check(std::abs(truth.q_G_from_upperarm.norm() - 1.0) < 0.02);
     }
     const CsvColumns table = parseCsvColumns(text, kName, {"t"});
