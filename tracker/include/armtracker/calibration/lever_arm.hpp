@@ -107,7 +107,6 @@ class LeverArmEstimator {
   // The fit over every interval added so far. Never throws: without enough signal, or with an
   // implausible lever, valid = false and a refusal naming why.
   LeverArmFit fit() const;
-  std::size_t intervals() const { return intervals_; }
 
  private:
   // Normal equations of f − Rᵀg = A r + b, unknowns (r, b).

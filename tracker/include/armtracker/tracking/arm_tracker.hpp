@@ -61,8 +61,6 @@ class ArmTracker {
   ArmTrackerOutput update(const ArmTrackerInput& input);
   void reset();  // a new run: new filter state, new T-pose window, no lever-arm fit
 
-  const ArmTrackingParams& params() const { return params_; }
-  bool referenceSet() const { return reference_set_; }
   // Why no window has been a still T-pose so far, for a person (NoTPoseError's text).
   std::string noTPoseReason() const;
   // The filter's estimate at the end of the T-pose window, inverted, and the mounting's tilt
