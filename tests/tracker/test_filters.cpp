@@ -2,14 +2,19 @@
 // accuracy at rest, robustness to the paper's weak points, bad samples, long-run health.
 #include <doctest/doctest.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <memory>
+#include <random>
 #include <string>
 
 #include "armtracker/filter/filter_factory.hpp"
 #include "armtracker/io/filter_params_io.hpp"
+#include "armtracker/io/text_file.hpp"
 #include "support/synthetic_imu.hpp"
 #include "support/test_support.hpp"
 
@@ -344,4 +349,43 @@ TEST_CASE("filters: params files set fields by name and name the line of a mista
   CHECK_THROWS_WITH(io::parseFilterParams("robust.mag_nis_gate\n", "p.txt", untouched), doctest::Contains("expected 'name = value'"));
   CHECK_THROWS_WITH(io::parseFilterParams("robust.accel_lowpass_s = -3\n", "p.txt", untouched), doctest::Contains("accel_lowpass_s"));
   CHECK(untouched.robust.mag_nis_gate == FilterConfig{}.robust.mag_nis_gate);  // nothing half-applied
+}
+
+TEST_CASE("filters: a params file written by formatFilterParams reads back bit for bit, and its write replaces the file whole") {
+  // Every field moved off its default by a random factor (fixed seed 11), values with no short
+  // decimal form among them: the writer's shortest round-trip text must give them back exactly.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> factor(1.01, 1.3);
+  FilterConfig config;
+  config.robust.mag_heading_noise_rad = 0.1 / 3.0;
+  config.robust.accel_direction_noise *= factor(rng);
+  config.robust.gyro_noise_rad_per_sqrt_s *= factor(rng);
+  config.robust.mag_nis_gate *= factor(rng);
+  config.paper.unscented.alpha *= factor(rng);
+  config.paper.mag_noise_ut *= factor(rng);
+  config.madgwick.beta_rad_s *= factor(rng);
+  const std::string text = io::formatFilterParams(config, "two\ncomment lines");
+  CHECK(text.rfind("# two\n# comment lines\n", 0) == 0);
+  FilterConfig back;
+  io::parseFilterParams(text, "written.txt", back);
+  CHECK(io::formatFilterParams(back) == io::formatFilterParams(config));  // every field, not just these
+  CHECK(back.robust.mag_heading_noise_rad == config.robust.mag_heading_noise_rad);
+  CHECK(back.robust.accel_direction_noise == config.robust.accel_direction_noise);
+  CHECK(back.paper.unscented.alpha == config.paper.unscented.alpha);
+  CHECK(back.madgwick.beta_rad_s == config.madgwick.beta_rad_s);
+  // Each key once: every line a field the reader knows (a wrong key would have thrown above).
+  CHECK(text.find("robust.mag_heading_noise_rad = ") != std::string::npos);
+
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("armtracker-params-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / "p.txt";
+  io::writeTextFile(file, "robust.mag_nis_gate = 5\n");
+  io::writeFilterParams(file, config);
+  FilterConfig loaded;
+  io::loadFilterParams(file, loaded);
+  CHECK(loaded.robust.accel_direction_noise == config.robust.accel_direction_noise);
+  CHECK(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator{}) == 1);  // no temporary left
+  // A folder that does not exist: the error names the file, and nothing is left behind.
+  CHECK_THROWS_WITH(io::writeFilterParams(dir / "missing" / "p.txt", config), doctest::Contains("missing/p.txt"));
+  std::filesystem::remove_all(dir);
 }

@@ -88,6 +88,29 @@ void parseFilterParams(std::string_view text, std::string_view display_name, Fil
   config = edited;
 }
 
+std::string formatFilterParams(const FilterConfig& config, std::string_view comment) {
+  std::string text;
+  while (!comment.empty()) {
+    const auto end = comment.find('\n');
+    text += "# ";
+    text += comment.substr(0, end);
+    text += '\n';
+    comment = end == std::string_view::npos ? std::string_view{} : comment.substr(end + 1);
+  }
+  FilterConfig copy = config;
+  for (const auto& [key, value] : fieldsOf(copy)) {
+    text += key;
+    text += " = ";
+    io::appendCsvNumber(text, *value);
+    text += '\n';
+  }
+  return text;
+}
+
+void writeFilterParams(const std::filesystem::path& file, const FilterConfig& config, std::string_view comment) {
+  io::writeTextFileAtomically(file, formatFilterParams(config, comment));
+}
+
 void loadFilterParams(const std::filesystem::path& file, FilterConfig& config) {
   parseFilterParams(io::readTextFile(file), file.string(), config);
 }

@@ -7,6 +7,9 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
+
+#include <unistd.h>
 
 namespace armtracker::io {
 
@@ -31,6 +34,25 @@ void writeTextFile(const std::filesystem::path& file, std::string_view text) {
   // Errors such as a full disk show only when the buffer is flushed, at close.
   stream.close();
   if (!stream) throw fail("write");
+}
+
+void writeTextFileAtomically(const std::filesystem::path& file, std::string_view text) {
+  std::filesystem::path temporary = file;
+  temporary += ".tmp-" + std::to_string(::getpid());
+  try {
+    writeTextFile(temporary, text);
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    throw;
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, file, error);
+  if (error) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    throw std::runtime_error("cannot rename '" + temporary.string() + "' to '" + file.string() + "': " + error.message());
+  }
 }
 
 void appendCsvNumber(std::string& out, double value, int significant_digits) {

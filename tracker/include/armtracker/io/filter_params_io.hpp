@@ -2,6 +2,7 @@
 // The filters' parameter files (`track --params FILE`, docs/filters-and-results.md): the
 // FilterConfig of filter/filter_factory.hpp as `section.field = value` lines.
 #include <filesystem>
+#include <string>
 #include <string_view>
 
 #include "armtracker/filter/filter_factory.hpp"
@@ -15,5 +16,14 @@ namespace armtracker::io {
 // params are validated afterwards as a whole.
 void loadFilterParams(const std::filesystem::path& file, FilterConfig& config);
 void parseFilterParams(std::string_view text, std::string_view display_name, FilterConfig& config);
+
+// The writer of the same format (`tune --out`): every field of the config, one line each in key
+// order, each value the shortest text that reads back exactly, so parseFilterParams gives the
+// config back bit for bit. `comment` (may hold several lines) goes first, each line after "# ".
+std::string formatFilterParams(const FilterConfig& config, std::string_view comment = {});
+// Writes formatFilterParams to a temporary file beside `file`, renamed over it when complete,
+// so `file` is either the old one or the whole new one; throws std::runtime_error naming the
+// file and the reason.
+void writeFilterParams(const std::filesystem::path& file, const FilterConfig& config, std::string_view comment = {});
 
 }  // namespace armtracker::io

@@ -12,6 +12,11 @@ std::string readTextFile(const std::filesystem::path& file);
 // Replaces the file's contents; throws std::runtime_error "cannot open for writing 'FILE':
 // reason" or "cannot write 'FILE': reason" (checked after close, where a full disk shows).
 void writeTextFile(const std::filesystem::path& file, std::string_view text);
+// The same through FILE.tmp-PID in the same folder, renamed over the file once written whole:
+// a failure (full disk, a kill) leaves the old file or none, never half a new one. The
+// temporary is removed on failure; errors as writeTextFile's, or "cannot rename 'TMP' to
+// 'FILE': reason".
+void writeTextFileAtomically(const std::filesystem::path& file, std::string_view text);
 
 // Appends a number as CSV text, independent of the locale: the shortest text that reads back
 // exactly (significant_digits = 0), or %.Ng; NaN as "nan" (to_chars would write "-nan" for a
