@@ -2,6 +2,8 @@
 // leave every other pixel of the scene as it was; and the panel-side helpers.
 #include <doctest/doctest.h>
 
+#include <vector>
+
 #include "armtracker/gfx/headless_context.hpp"
 #include "armtracker/gfx/render_target.hpp"
 #include "armtracker/gfx/gl.hpp"
@@ -89,17 +91,26 @@ TEST_CASE("the docked column and the NIS meter") {
   CHECK(r.width == doctest::Approx(460.0f));  // 38 % of 1280 = 486, capped at 460
   CHECK(r.x + r.width == doctest::Approx(1280.0f));
   CHECK(ui::panelRect(640, 360).width == doctest::Approx(320.0f));  // 243 raised to the minimum
-  tuning::NisWindowStats stats;
-  stats.count = 100;
-  stats.mean = 2.0;
-  stats.verdict = tuning::NisVerdict::kConsistent;
-  CHECK(ui::nisMeter(stats, 2).fill == doctest::Approx(0.5f));
-  CHECK(ui::nisMeter(stats, 2).ok);
-  stats.mean = 20.0;
-  stats.verdict = tuning::NisVerdict::kNoiseTooSmall;
-  CHECK(ui::nisMeter(stats, 2).fill == doctest::Approx(1.0f));
-  CHECK_FALSE(ui::nisMeter(stats, 2).ok);
-  CHECK(ui::nisMeter(tuning::NisWindowStats{}, 1).text == "no updates in the window");
+  // The meter of the window statistic: fill on a log scale, the colour and the words both
+  // saying which way a mean is off, and its value in three significant digits at any size.
+  std::vector<double> consistent(100, 2.0), overconfident(100, 20.0), underconfident(100, 0.00612);
+  const ui::NisMeter ok = ui::nisMeter("accel", tuning::nisWindowStats(consistent, 2), 2);
+  CHECK(ok.fill == doctest::Approx(0.5f));
+  CHECK(ok.colour == ui::MeterColour::kGreen);
+  CHECK(ok.overlay == "accel: mean 2 (dof 2)");
+  const ui::NisMeter high = ui::nisMeter("accel", tuning::nisWindowStats(overconfident, 2), 2);
+  CHECK(high.fill == doctest::Approx(0.5f + 1.0f / 6.0f));  // one decade above dof of three
+  CHECK(high.colour == ui::MeterColour::kRed);
+  CHECK(high.text.find("NIS too large: noise too small (filter overconfident)") == 0);
+  const ui::NisMeter low = ui::nisMeter("mag", tuning::nisWindowStats(underconfident, 1), 1);
+  CHECK(low.colour == ui::MeterColour::kBlue);
+  CHECK(low.overlay == "mag: mean 0.00612 (dof 1)");
+  CHECK(low.text.find("NIS too small: noise too large (filter underconfident)") == 0);
+  CHECK(low.fill > 0.0f);
+  CHECK(low.fill < 0.2f);
+  const ui::NisMeter none = ui::nisMeter("mag", tuning::NisWindowStats{}, 1);
+  CHECK(none.text == "no updates in the window");
+  CHECK(none.colour == ui::MeterColour::kGrey);
 }
 
 }  // namespace armtracker

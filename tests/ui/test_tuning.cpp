@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "armtracker/pipeline/tuning.hpp"
 #include "armtracker/sim/arm_motion.hpp"
 #include "armtracker/sim/sensor_model.hpp"
 #include "armtracker/tuning/autotune.hpp"
@@ -72,6 +73,70 @@ ArmRecording simulatedRecording(double mag_noise_ut, unsigned seed) {
 
 }  // namespace
 
+TEST_CASE("the consistency statistic takes the last 10 s before the newest sample, after the skipped start") {
+  // 30 s at 100 Hz: NIS 1 until 20 s, then 4 (accel) and 0.25 (mag); every other mag update
+  // missing (NaN), as a gated-off heading is.
+  std::vector<tuning::NisSample> samples;
+  for (int i = 0; i < 3000; ++i) {
+    const double t_s = 0.01 * i;
+    const bool late = t_s >= 20.0 - 1e-9;
+    samples.push_back({t_s, late ? 4.0 : 1.0, i % 2 == 0 ? (late ? 0.25 : 1.0) : NAN});
+  }
+  const tuning::ConsistencyStats window = tuning::consistencyStats(samples);
+  CHECK(tuning::kNisWindow_s == 10.0);
+  CHECK(window.accel.count == 1000);  // t in (19.99, 29.99]: exactly the samples from 20 s on
+  CHECK(window.accel.mean == 4.0);
+  CHECK(window.accel.mean_over_dof == 2.0);
+  CHECK(window.mag.count == 500);
+  CHECK(window.mag.mean == 0.25);
+  CHECK(window.mag.verdict == tuning::NisVerdict::kNoiseTooLarge);
+  CHECK(window.from_t_s == doctest::Approx(20.0));
+  CHECK(window.to_t_s == doctest::Approx(29.99));
+  // The whole run, from 25 s on: the skip bounds it even inside the window.
+  const tuning::ConsistencyStats late = tuning::consistencyStats(samples, INFINITY, 25.0);
+  CHECK(late.accel.count == 500);
+  const tuning::ConsistencyStats all = tuning::consistencyStats(samples, INFINITY);
+  CHECK(all.accel.count == 3000);
+  CHECK(all.accel.mean == doctest::Approx((2000.0 * 1.0 + 1000.0 * 4.0) / 3000.0));  // rounding of 3000 sums only
+  const tuning::ConsistencyStats empty = tuning::consistencyStats({});
+  CHECK(empty.accel.verdict == tuning::NisVerdict::kNoData);
+  CHECK(empty.to_t_s == 0.0);
+}
+
+TEST_CASE("auto-tune's evaluation is the live meter's statistic: the pipeline's NIS rule over the same window") {
+  // The live meter gets each sample's NIS through pipeline::reportedNis (what the diagnostics
+  // ring holds) and takes consistencyStats over the last 10 s; evaluateNis must give exactly
+  // that for the same filter run, or the meter and the auto-tune report disagree.
+  const ArmRecording recording = [] {
+    sim::MotionSpec motion;
+    motion.motion = sim::Motion::kReachForward;
+    motion.duration_s = 20.0;
+    motion.seed = 5;
+    return sim::toRecording(sim::simulate(sim::ArmTrajectory(motion), sim::SensorModelParams{}, ArmGeometry{}, 20.0, 5));
+  }();
+  RobustUkfParams params;
+  params.accel_direction_noise *= 0.1;  // off its default, so the means are not all near dof
+  const tuning::NisSummary summary = tuning::evaluateNis(recording, params, 3.0);
+  RobustUkfParams run = params;
+  run.init_mode = InitMode::kAccMag;
+  RobustUkf filter(run);
+  std::vector<tuning::NisSample> meter;
+  for (const ImuSample& sample : recording.samples) {
+    filter.update(sample);
+    const pipeline::ReportedNis nis = pipeline::reportedNis(filter.diagnostics());
+    meter.push_back({sample.t_s, nis.accel_nis, nis.mag_nis});
+  }
+  const tuning::ConsistencyStats live = tuning::consistencyStats(meter);
+  CHECK(summary.window.accel.count == live.accel.count);
+  CHECK(summary.window.accel.mean == live.accel.mean);
+  CHECK(summary.window.mag.count == live.mag.count);
+  CHECK(summary.window.mag.mean == live.mag.mean);
+  CHECK(summary.window.accel.count > 900);  // 10 s at 100 Hz, the accel update nearly always runs
+  CHECK(summary.whole.accel.count > summary.window.accel.count);  // 17 s after the 3 s skip
+  const double expected_cost = std::pow(std::log(summary.whole.accel.mean / 2.0), 2) + std::pow(std::log(summary.whole.mag.mean), 2);
+  CHECK(summary.cost == doctest::Approx(expected_cost));
+}
+
 TEST_CASE("auto-tune moves the heading noise toward the recording's magnetometer noise, deterministically") {
   tuning::AutoTuneParams params;
   params.passes = 1;
@@ -92,7 +157,7 @@ TEST_CASE("auto-tune moves the heading noise toward the recording's magnetometer
   // The field's own noise is no longer the tuned floor's to carry: the filter learns it
   // (RobustUkf learnTurnNoise; test_mag_model.cpp checks it follows the sensor) and adds it to
   // the heading noise. What the fit must give is consistency: mean mag NIS near its 1 dof.
-  CHECK(fit_noisy.after.mag_mean == doctest::Approx(1.0).epsilon(0.3));
+  CHECK(fit_noisy.after.whole.mag.mean == doctest::Approx(1.0).epsilon(0.3));
   CHECK(tuning::tunedNoiseValue(fit_noisy.params, tuning::TunedNoise::kMagHeadingNoise) == fit_noisy.params.mag_heading_noise_rad);
   CHECK(std::string(tuning::tunedNoiseName(tuning::TunedNoise::kMagHeadingNoise)) == "mag_heading_noise_rad");
   const auto again = tuning::autoTune(noisy, tracking, params);

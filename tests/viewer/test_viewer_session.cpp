@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <thread>
+#include <vector>
 
 #include "armtracker/sim/sensor_model.hpp"
 #include "armtracker/ui/config_store.hpp"
@@ -72,10 +73,12 @@ TEST_CASE("session: replay controls, live tuning and truth errors reach the pipe
   tune.filter.auto_tune = true;
   session.apply(tune);
   CHECK_FALSE(session.views().filter.auto_tune_available);  // one at a time
-  REQUIRE(waitFor([&] { return session.views().filter.status.find("auto-tune: NIS cost") != std::string::npos; }));
+  REQUIRE(waitFor([&] { return session.views().filter.status.find("auto-tune on the recording: ") == 0; }));
   INFO(session.views().filter.status);
-  CHECK(session.views().filter.status.find("mag_heading_noise_rad 0.2 -> ") != std::string::npos);
-  CHECK(session.views().filter.status.find("orientation RMSE") != std::string::npos);
+  // The report names each noise by its slider's label, and gives the meter's statistic.
+  CHECK(session.views().filter.status.find("mag heading noise [rad] 0.2 -> ") != std::string::npos);
+  CHECK(session.views().filter.status.find("NIS over the last 10 s (as the meter): accel mean ") != std::string::npos);
+  CHECK(session.views().filter.status.find("truth (not used by the fit): orientation RMSE") != std::string::npos);
   CHECK(session.views().filter.submitted_version == 2);
   const double tuned_heading_noise = session.views().filter.config.robust.mag_heading_noise_rad;
   CHECK(tuned_heading_noise != 0.2);
@@ -99,6 +102,48 @@ TEST_CASE("session: replay controls, live tuning and truth errors reach the pipe
     CHECK_FALSE(session.connected());
     CHECK(session.views().device.error.find("/nonexistent/rec.csv") != std::string::npos);
   }
+}
+
+TEST_CASE("session: auto-tune's recording from the diagnostics ring is its last 30 s of raw readings, the pot where all have it") {
+  // 41 s at 100 Hz, as the ring holds at most: each sample's readings carry its index.
+  std::vector<pipeline::FilterDiagnosticsSample> ring(4100);
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    pipeline::FilterDiagnosticsSample& d = ring[i];
+    d.t_s = 100.0 + 0.01 * static_cast<double>(i);
+    d.gyro_sensor_rad_s = {0.001 * static_cast<double>(i), 0.0, 0.0};
+    d.accel_sensor_mps2 = {0.0, 9.8, static_cast<double>(i)};
+    d.mag_sensor_ut = {20.0, 0.0, -static_cast<double>(i)};
+    d.pot_counts = static_cast<double>(i % 4096);
+    d.has_truth = true;
+  }
+  const ArmRecording window = viewer::recordingFromDiagnostics(ring, viewer::kAutoTuneWindow_s);
+  REQUIRE(window.samples.size() == 3000);  // t in (newest - 30 s, newest]
+  CHECK(window.samples.front().t_s == doctest::Approx(ring[1100].t_s));
+  CHECK(window.samples.back().t_s == ring.back().t_s);
+  CHECK(window.samples.front().accel_sensor_mps2.z() == 1100.0);
+  CHECK(window.samples.back().mag_sensor_ut.z() == -4099.0);
+  CHECK(window.samples.back().gyro_sensor_rad_s.x() == doctest::Approx(4.099));
+  REQUIRE(window.pot_raw.size() == 3000);
+  CHECK(window.pot_raw.back() == 4099 % 4096);
+  CHECK(window.truth.empty());  // the live run's G is not this window's: no truth, and the fit reads none
+  ring[2000].pot_counts = NAN;  // one sample without its pot: none of them has one then
+  CHECK(viewer::recordingFromDiagnostics(ring, viewer::kAutoTuneWindow_s).pot_raw.empty());
+  CHECK(viewer::recordingFromDiagnostics({}, viewer::kAutoTuneWindow_s).samples.empty());
+}
+
+TEST_CASE("session: auto-tune on the simulator just after connecting refuses, saying how many seconds it has and needs") {
+  viewer::ViewerSession session(pipeline::PipelineParams{}, pipeline::SimulatorSourceParams{});
+  session.connect({ui::SourceKind::kSimulator, {}}, true);
+  REQUIRE(waitFor([&] { return session.pipeline().latest().sample_counter > 10; }));
+  CHECK(session.views().filter.auto_tune_available);
+  CHECK(session.views().filter.auto_tune_on == "the last 30 s");
+  ui::PanelEdits tune;
+  tune.filter.auto_tune = true;
+  session.apply(tune);
+  const std::string status = session.views().filter.status;
+  INFO(status);
+  CHECK(status.find("auto-tune needs 13 s of samples from the simulator and has ") == 0);
+  CHECK(session.views().filter.submitted_version == 0);  // nothing tuned, nothing submitted
 }
 
 TEST_CASE("session: presets and profiles saved and loaded through the panels' edits, the recorder hook") {

@@ -20,13 +20,28 @@ namespace {
 constexpr unsigned kBandColour = IM_COL32(200, 170, 60, 255);
 constexpr unsigned kDofColour = IM_COL32(120, 200, 120, 255);
 
+ImU32 meterColour(MeterColour colour, float alpha) {
+  const auto a = static_cast<int>(255.0f * alpha);
+  switch (colour) {
+    case MeterColour::kGreen: return IM_COL32(70, 170, 80, a);
+    case MeterColour::kRed: return IM_COL32(210, 70, 60, a);
+    case MeterColour::kBlue: return IM_COL32(60, 120, 220, a);
+    case MeterColour::kGrey: break;
+  }
+  return IM_COL32(128, 128, 128, a);
+}
+
+// The frame is tinted with the bar's colour too, so a mean far below its dof (a short bar) still
+// shows its colour.
 void meterRow(const char* label, const tuning::NisWindowStats& stats, int dof) {
-  const NisMeter meter = nisMeter(stats, dof);
-  ImGui::PushStyleColor(ImGuiCol_PlotHistogram, meter.ok ? IM_COL32(70, 170, 80, 255) : IM_COL32(200, 70, 60, 255));
-  char overlay[64];
-  std::snprintf(overlay, sizeof overlay, "%s: mean %.3g (dof %d)", label, stats.mean, dof);
-  ImGui::ProgressBar(meter.fill, ImVec2(-1.0f, 0.0f), overlay);
-  ImGui::PopStyleColor();
+  const NisMeter meter = nisMeter(label, stats, dof);
+  ImGui::PushStyleColor(ImGuiCol_PlotHistogram, meterColour(meter.colour, 1.0f));
+  ImGui::PushStyleColor(ImGuiCol_FrameBg, meterColour(meter.colour, 0.3f));
+  ImGui::ProgressBar(meter.fill, ImVec2(-1.0f, 0.0f), meter.overlay.c_str());
+  probe::item(std::string("meter: ") + label);
+  ImGui::PopStyleColor(2);
+  probe::text(std::string("tuning.meter.") + label, meter.overlay);
+  probe::text(std::string("tuning.meter.") + label + ".text", meter.text);
   ImGui::TextWrapped("%s", meter.text.c_str());
 }
 
@@ -65,19 +80,33 @@ void errorPlot(const char* id, const char* what, const char* unit, const std::ve
 
 }  // namespace
 
-NisMeter nisMeter(const tuning::NisWindowStats& stats, int dof) {
+NisMeter nisMeter(const char* label, const tuning::NisWindowStats& stats, int dof) {
   NisMeter meter;
+  char text[200];
   if (stats.verdict == tuning::NisVerdict::kNoData) {
+    std::snprintf(text, sizeof text, "%s: no updates (dof %d)", label, dof);
+    meter.overlay = text;
     meter.text = "no updates in the window";
     return meter;
   }
-  // log10(mean / dof) in [-1, 1] → [0, 1]; 0.5 is a consistent mean.
+  // log10(mean / dof) in [-3, 3] → [0, 1]; 0.5 is a consistent mean. Three decades each way: an
+  // overconfident filter's NIS runs into the hundreds, an underconfident one's to 1e-3.
   const double x = std::log10(std::max(stats.mean, 1e-12) / dof);
-  meter.fill = static_cast<float>(std::clamp(0.5 + 0.5 * x, 0.0, 1.0));
-  meter.ok = stats.verdict == tuning::NisVerdict::kConsistent;
-  char text[160];
-  std::snprintf(text, sizeof text, "%s; %.0f%% inside the 95%% band [%.3g, %.3g]", tuning::nisVerdictText(stats.verdict),
-                100.0 * stats.fraction_inside, stats.band.lower, stats.band.upper);
+  meter.fill = static_cast<float>(std::clamp(0.5 + x / 6.0, 0.0, 1.0));
+  switch (stats.verdict) {
+    case tuning::NisVerdict::kConsistent: meter.colour = MeterColour::kGreen; break;
+    case tuning::NisVerdict::kNoiseTooSmall: meter.colour = MeterColour::kRed; break;
+    case tuning::NisVerdict::kNoiseTooLarge: meter.colour = MeterColour::kBlue; break;
+    case tuning::NisVerdict::kNoData: break;
+  }
+  std::snprintf(text, sizeof text, "%s: mean %.3g (dof %d)", label, stats.mean, dof);
+  meter.overlay = text;
+  const char* direction = stats.verdict == tuning::NisVerdict::kNoiseTooSmall   ? "NIS too large: "
+                          : stats.verdict == tuning::NisVerdict::kNoiseTooLarge ? "NIS too small: "
+                                                                                : "";
+  std::snprintf(text, sizeof text, "%s%s; mean/dof %.3g, %.3g%% inside the 95%% band [%.3g, %.3g]", direction,
+                tuning::nisVerdictText(stats.verdict), stats.mean_over_dof, 100.0 * stats.fraction_inside, stats.band.lower,
+                stats.band.upper);
   meter.text = text;
   return meter;
 }
@@ -88,7 +117,8 @@ void drawNoisePanel(const FilterView& view, FilterEdits& edits, NoisePanelState&
   probe::number("tuning.submitted_version", static_cast<double>(view.submitted_version));
   probe::number("tuning.applied_version", static_cast<double>(view.applied_version));
   if (view.filter_name == "robust") {
-    ImGui::TextWrapped("Consistency (mean NIS should equal its dof):");
+    ImGui::TextWrapped("Consistency, mean NIS over the last %.3g s (should equal its dof; red: too large, blue: too small):",
+                       tuning::kNisWindow_s);
     meterRow("accel", view.accel_nis, 2);
     meterRow("mag", view.mag_nis, 1);
   } else if (view.filter_name == "paper") {
@@ -147,14 +177,14 @@ void drawNoisePanel(const FilterView& view, FilterEdits& edits, NoisePanelState&
   if (probedButton("Defaults")) edits.reset_defaults = true;
   ImGui::SameLine();
   ImGui::BeginDisabled(!view.auto_tune_available);
-  if (probedButton("Auto-tune on the recording")) edits.auto_tune = true;
-  // A greyed button says why.
-  if (!view.auto_tune_available && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
-    const char* why = view.filter_name != "robust"
-                          ? "Auto-tune fits the robust filter's noises: choose the robust filter first."
-                          : "Auto-tune fits the noises to a replayed recording (choose a replay file in the Device "
-                            "tab), one run at a time.";
-    ImGui::SetTooltip("%s", why);
+  if (probedButton("Auto-tune")) edits.auto_tune = true;
+  // The button says what it runs on; a greyed one says why.
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+    const std::string why =
+        view.auto_tune_available ? "Fits the robust filter's noises to " + view.auto_tune_on + " by NIS consistency (no truth used)."
+        : view.filter_name != "robust" ? "Auto-tune fits the robust filter's noises: choose the robust filter first."
+                                       : "Auto-tune needs a running source (Device tab), one run at a time.";
+    ImGui::SetTooltip("%s", why.c_str());
     probe::text("tooltip", why);
   }
   ImGui::EndDisabled();

@@ -16,13 +16,34 @@
 #include "armtracker/pipeline/device_source.hpp"
 #include "armtracker/sim/device_stream.hpp"
 #include "armtracker/ui/config_store.hpp"
+#include "armtracker/ui/tune_report.hpp"
 
 namespace armtracker::viewer {
 
 namespace {
 
-// Diagnostics shown in the plots: 10 s at 100 Hz.
+// Diagnostics shown in the plots: 10 s at 100 Hz, the meter's window (tuning::kNisWindow_s).
 constexpr std::size_t kPlotSamples = 1000;
+
+// The raw readings the worker received with this sample (the wizard's and auto-tune's input).
+ImuSample imuSampleOf(const pipeline::FilterDiagnosticsSample& d) {
+  ImuSample s;
+  s.t_s = d.t_s;
+  s.gyro_sensor_rad_s = Eigen::Vector3d(d.gyro_sensor_rad_s[0], d.gyro_sensor_rad_s[1], d.gyro_sensor_rad_s[2]);
+  s.accel_sensor_mps2 = Eigen::Vector3d(d.accel_sensor_mps2[0], d.accel_sensor_mps2[1], d.accel_sensor_mps2[2]);
+  s.mag_sensor_ut = Eigen::Vector3d(d.mag_sensor_ut[0], d.mag_sensor_ut[1], d.mag_sensor_ut[2]);
+  return s;
+}
+
+std::string sourceWords(ui::SourceKind kind) {
+  switch (kind) {
+    case ui::SourceKind::kSimulator: return "the simulator";
+    case ui::SourceKind::kSerial: return "the device";
+    case ui::SourceKind::kVirtualDevice: return "the virtual device";
+    case ui::SourceKind::kReplay: return "the replay";
+  }
+  return "the source";
+}
 
 // A name that is safe as a folder name: letters, digits, '-' and '_'; others become '_'.
 std::string folderSafe(const std::string& text) {
@@ -39,6 +60,21 @@ std::vector<std::string> portNames() {
 }
 
 }  // namespace
+
+ArmRecording recordingFromDiagnostics(const std::vector<pipeline::FilterDiagnosticsSample>& ring, double window_s) {
+  ArmRecording recording;
+  if (ring.empty()) return recording;
+  const double from_t_s = ring.back().t_s - window_s;
+  bool every_pot = true;
+  for (const pipeline::FilterDiagnosticsSample& d : ring) {
+    if (d.t_s <= from_t_s) continue;
+    recording.samples.push_back(imuSampleOf(d));
+    every_pot = every_pot && std::isfinite(d.pot_counts);
+    if (every_pot) recording.pot_raw.push_back(static_cast<int>(std::lround(d.pot_counts)));
+  }
+  if (!every_pot) recording.pot_raw.clear();
+  return recording;
+}
 
 ViewerSession::ViewerSession(pipeline::PipelineParams params, pipeline::SimulatorSourceParams simulator, RecorderHooks recorder)
     : params_(std::move(params)),
@@ -160,12 +196,7 @@ void ViewerSession::feedWizard() {
   }
   for (const auto& d : diagnostics_) {
     if (d.sample_counter <= wizard_seen_counter_) continue;
-    ImuSample s;
-    s.t_s = d.t_s;
-    s.gyro_sensor_rad_s = Eigen::Vector3d(d.gyro_sensor_rad_s[0], d.gyro_sensor_rad_s[1], d.gyro_sensor_rad_s[2]);
-    s.accel_sensor_mps2 = Eigen::Vector3d(d.accel_sensor_mps2[0], d.accel_sensor_mps2[1], d.accel_sensor_mps2[2]);
-    s.mag_sensor_ut = Eigen::Vector3d(d.mag_sensor_ut[0], d.mag_sensor_ut[1], d.mag_sensor_ut[2]);
-    wizard_.feed(s, std::isfinite(d.pot_counts) ? std::optional<double>(d.pot_counts) : std::nullopt);
+    wizard_.feed(imuSampleOf(d), std::isfinite(d.pot_counts) ? std::optional<double>(d.pot_counts) : std::nullopt);
     wizard_seen_counter_ = d.sample_counter;
   }
 }
@@ -180,23 +211,17 @@ const ui::PanelViews& ViewerSession::views() {
   if (auto_tune_.valid() && auto_tune_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
     try {
       const tuning::AutoTuneResult r = auto_tune_.get();
-      const RobustUkfParams start = config_.robust;
       FilterConfig tuned = config_;
       tuned.robust = r.params;
       submit(tuned);
-      char text[256];
-      filter_status_.clear();
-      for (const tuning::TunedNoise noise : tuning::AutoTuneParams{}.tuned) {
-        std::snprintf(text, sizeof text, "%s %.4g -> %.4g; ", tuning::tunedNoiseName(noise), tuning::tunedNoiseValue(start, noise),
-                      tuning::tunedNoiseValue(r.params, noise));
-        filter_status_ += text;
-      }
-      std::snprintf(text, sizeof text, "auto-tune: NIS cost %.2f -> %.2f (accel mean %.3f -> %.3f, mag %.3f -> %.3f)",
-                    r.before.cost, r.after.cost, r.before.accel_mean, r.after.accel_mean, r.before.mag_mean, r.after.mag_mean);
-      filter_status_ += text;
+      char text[160];
+      std::snprintf(text, sizeof text, "; NIS cost %.3g -> %.3g", r.before.cost, r.after.cost);
+      filter_status_ = "auto-tune on " + auto_tune_on_ + ": " + ui::tunedNoiseChanges(auto_tune_start_, r.params, {}) +
+                       "; NIS over the last " + std::to_string(static_cast<int>(tuning::kNisWindow_s)) +
+                       " s (as the meter): " + ui::nisMeanChanges(r.before.window, r.after.window) + text;
       if (r.orientation_rmse_before_deg && r.orientation_rmse_after_deg) {
-        std::snprintf(text, sizeof text, "; orientation RMSE %.2f -> %.2f deg", *r.orientation_rmse_before_deg,
-                      *r.orientation_rmse_after_deg);
+        std::snprintf(text, sizeof text, "; truth (not used by the fit): orientation RMSE %.3g -> %.3g deg",
+                      *r.orientation_rmse_before_deg, *r.orientation_rmse_after_deg);
         filter_status_ += text;
       }
     } catch (const std::exception& e) {
@@ -227,12 +252,12 @@ const ui::PanelViews& ViewerSession::views() {
   f.submitted_version = pipeline_ ? config_version_submitted_ : 0;
   f.applied_version = pipeline_ ? pipeline_->appliedFilterConfigVersion() : 0;
   f.diagnostics = diagnostics_;
-  std::vector<double> accel, mag;
+  std::vector<tuning::NisSample> nis;
+  nis.reserve(diagnostics_.size());
   f.orientation_error_deg.clear();
   f.wrist_error_cm.clear();
   for (const auto& d : diagnostics_) {
-    accel.push_back(d.accel_nis);
-    mag.push_back(d.mag_nis);
+    nis.push_back({d.t_s, d.accel_nis, d.mag_nis});
     // The source's truth (the simulator's, a replayed recording's) is in the T-pose frame G,
     // as the estimate is, so the two compare directly (as `armtracker evaluate` does).
     if (d.has_truth) {
@@ -245,10 +270,13 @@ const ui::PanelViews& ViewerSession::views() {
       f.wrist_error_cm.push_back(static_cast<float>((wrist - truth_wrist).norm() * 100.0));
     }
   }
-  f.accel_nis = tuning::nisWindowStats(accel, 2);
-  f.mag_nis = tuning::nisWindowStats(mag, 1);
-  f.auto_tune_available = recording_.has_value() && !auto_tune_.valid() && params_.tracking.filter_name == "robust";
-  f.status = auto_tune_.valid() ? "auto-tuning on the recording..." : filter_status_;
+  // The statistic auto-tune reports (tuning::consistencyStats over the last kNisWindow_s).
+  const tuning::ConsistencyStats consistency = tuning::consistencyStats(nis);
+  f.accel_nis = consistency.accel;
+  f.mag_nis = consistency.mag;
+  f.auto_tune_available = pipeline_ != nullptr && !auto_tune_.valid() && params_.tracking.filter_name == "robust";
+  f.auto_tune_on = recording_ ? "the recording" : "the last " + std::to_string(static_cast<int>(kAutoTuneWindow_s)) + " s";
+  f.status = auto_tune_.valid() ? "auto-tuning on " + auto_tune_on_ + "..." : filter_status_;
   try {
     f.presets = ui::listJsonStems(ui::configDirectory() / "presets");
     c.profiles = ui::listJsonStems(ui::configDirectory() / "profiles");
@@ -348,12 +376,31 @@ void ViewerSession::applyFilterEdits(const ui::FilterEdits& e) {
   } catch (const ui::ConfigError& error) {
     filter_status_ = error.what();
   }
-  if (e.auto_tune && recording_ && !auto_tune_.valid()) {
+  if (e.auto_tune && pipeline_ && !auto_tune_.valid()) {
     ArmTrackingParams tracking = params_.tracking;
     tracking.filters = config_;
-    // On a thread of its own: a 20 s recording takes about a second, a long one more, and
+    ArmRecording recording;
+    if (recording_) {
+      recording = *recording_;
+      auto_tune_on_ = "the recording";
+    } else {
+      std::vector<pipeline::FilterDiagnosticsSample> ring;
+      pipeline_->diagnostics(ring, pipeline::TuningChannel::kDiagnosticsCapacity);
+      recording = recordingFromDiagnostics(ring, kAutoTuneWindow_s);
+      const double held_s = recording.samples.empty() ? 0.0 : recording.samples.back().t_s - recording.samples.front().t_s;
+      auto_tune_on_ = "the last " + std::to_string(static_cast<int>(kAutoTuneWindow_s)) + " s of " + sourceWords(source_.kind);
+      if (held_s < kAutoTuneMinWindow_s) {
+        char text[200];
+        std::snprintf(text, sizeof text, "auto-tune needs %.3g s of samples from %s and has %.3g s so far: try again in %.3g s",
+                      kAutoTuneMinWindow_s, sourceWords(source_.kind).c_str(), held_s, kAutoTuneMinWindow_s - held_s);
+        filter_status_ = text;
+        return;
+      }
+    }
+    auto_tune_start_ = config_.robust;
+    // On a thread of its own: a 30 s window takes a few seconds, a long recording more, and
     // the frames go on meanwhile.
-    auto_tune_ = std::async(std::launch::async, [recording = *recording_, tracking] {
+    auto_tune_ = std::async(std::launch::async, [recording = std::move(recording), tracking] {
       return tuning::autoTune(recording, tracking);
     });
   }

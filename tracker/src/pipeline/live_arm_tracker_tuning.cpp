@@ -55,11 +55,10 @@ void LiveArmTracker::setFilterConfig(const FilterConfig& config) {
 void LiveArmTracker::fillFilterDiagnostics(FilterDiagnosticsSample& out) const {
   if (const auto* robust = dynamic_cast<const RobustUkf*>(&tracker_.filter())) {
     const RobustUkfDiagnostics& d = robust->diagnostics();
-    if (d.accel_used) out.accel_nis = d.accel_nis;
-    if (d.mag_used || d.mag_nis > 0.0) {  // a gated update has its NIS (above the gate) too
-      out.mag_nis = d.mag_nis;
-      out.heading_innovation_rad = d.heading_innovation_rad;
-    }
+    const ReportedNis nis = reportedNis(d);
+    out.accel_nis = nis.accel_nis;
+    out.mag_nis = nis.mag_nis;
+    if (d.mag_used || d.mag_nis > 0.0) out.heading_innovation_rad = d.heading_innovation_rad;
     out.mag_trust = d.mag_trust;
     out.at_rest = d.at_rest;
   } else if (const auto* paper = dynamic_cast<const PaperUkf*>(&tracker_.filter())) {

@@ -1,8 +1,12 @@
 #include "armtracker/tuning/autotune.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include "armtracker/pipeline/tuning.hpp"
 
 namespace armtracker::tuning {
 
@@ -22,7 +26,11 @@ std::optional<double> orientationRmse(const ArmRecording& recording, ArmTracking
                                       const RobustUkfParams& robust) {
   if (recording.truth.empty() || tracking.filter_name != "robust") return std::nullopt;
   tracking.filters.robust = robust;
-  return armErrors(trackRecording(recording, tracking), recording).orientation_rmse_deg;
+  try {
+    return armErrors(trackRecording(recording, tracking), recording).orientation_rmse_deg;
+  } catch (const NoTPoseError&) {
+    return std::nullopt;  // information only: a recording without a T-pose is still tuned
+  }
 }
 
 }  // namespace
@@ -56,38 +64,29 @@ NisSummary evaluateNis(const ArmRecording& recording, const RobustUkfParams& par
   RobustUkfParams run = params;
   run.init_mode = InitMode::kAccMag;
   RobustUkf filter(run);
-  NisSummary s;
-  double accel_sum = 0.0, mag_sum = 0.0;
-  const double t0_s = recording.samples.empty() ? 0.0 : recording.samples.front().t_s;
+  std::vector<NisSample> nis;
+  nis.reserve(recording.samples.size());
   for (const ImuSample& sample : recording.samples) {
     filter.update(sample);
-    if (sample.t_s - t0_s < skip_initial_s) continue;
-    const RobustUkfDiagnostics& d = filter.diagnostics();
-    if (d.accel_used && std::isfinite(d.accel_nis)) {
-      accel_sum += d.accel_nis;
-      ++s.accel_count;
-    }
-    // A gated heading update counts too (its NIS is above the gate): leaving it out would
-    // reward a noise so small that every update is gated away.
-    if ((d.mag_used || d.mag_nis > 0.0) && std::isfinite(d.mag_nis)) {
-      mag_sum += d.mag_nis;
-      ++s.mag_count;
-    }
+    // What the live meter reads from the pipeline, chosen by the same rule: a gated heading
+    // update counts too (its NIS is above the gate), or a noise so small that every update is
+    // gated away would look consistent.
+    const pipeline::ReportedNis reported = pipeline::reportedNis(filter.diagnostics());
+    nis.push_back({sample.t_s, reported.accel_nis, reported.mag_nis});
   }
+  NisSummary s;
+  const double not_before_t_s = recording.samples.empty() ? 0.0 : recording.samples.front().t_s + skip_initial_s;
+  s.whole = consistencyStats(nis, std::numeric_limits<double>::infinity(), not_before_t_s);
+  s.window = consistencyStats(nis, kNisWindow_s, not_before_t_s);
   // A NIS mean of 0 (a degenerate run) would make ln() −∞: floor it far below any real value.
   constexpr double kFloor = 1e-9;
-  if (s.accel_count > 0) {
-    s.accel_mean = accel_sum / static_cast<double>(s.accel_count);
-    s.cost += std::pow(std::log(std::max(s.accel_mean, kFloor) / 2.0), 2);  // gravity direction: 2 dof
-  }
-  if (s.mag_count > 0) {
-    s.mag_mean = mag_sum / static_cast<double>(s.mag_count);
-    s.cost += std::pow(std::log(std::max(s.mag_mean, kFloor) / 1.0), 2);  // heading: 1 dof
-  }
+  if (s.whole.accel.count > 0) s.cost += std::pow(std::log(std::max(s.whole.accel.mean, kFloor) / kAccelNisDof), 2);
+  if (s.whole.mag.count > 0) s.cost += std::pow(std::log(std::max(s.whole.mag.mean, kFloor) / kMagNisDof), 2);
   return s;
 }
 
-AutoTuneResult autoTune(const ArmRecording& recording, const ArmTrackingParams& tracking, const AutoTuneParams& params) {
+AutoTuneResult autoTune(const ArmRecording& recording, const ArmTrackingParams& tracking, const AutoTuneParams& params,
+                        const AutoTuneProgress& progress) {
   params.validate();
   tracking.filters.robust.validate();
   if (recording.samples.size() < 2) {
@@ -99,11 +98,14 @@ AutoTuneResult autoTune(const ArmRecording& recording, const ArmTrackingParams& 
   result.before = evaluateNis(recording, result.params, params.skip_initial_s);
   result.orientation_rmse_before_deg = orientationRmse(recording, tracking, result.params);
   double best_cost = result.before.cost;
+  const int evaluations_total = params.passes * static_cast<int>(params.tuned.size()) * (params.golden_iterations + 2);
   const auto cost_at = [&](TunedNoise noise, double log_value) {
     RobustUkfParams trial = result.params;
     field(trial, noise) = std::exp(log_value);
+    const double cost = evaluateNis(recording, trial, params.skip_initial_s).cost;
     ++result.evaluations;
-    return evaluateNis(recording, trial, params.skip_initial_s).cost;
+    if (progress) progress(result.evaluations, evaluations_total);
+    return cost;
   };
   constexpr double kInvPhi = 0.6180339887498949;  // (√5 − 1) / 2
   for (int pass = 0; pass < params.passes; ++pass) {

@@ -4,6 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace armtracker::tuning {
 
@@ -67,6 +68,30 @@ NisWindowStats nisWindowStats(std::span<const double> nis, int dof) {
   s.verdict = s.mean_over_dof > 2.0   ? NisVerdict::kNoiseTooSmall
               : s.mean_over_dof < 0.5 ? NisVerdict::kNoiseTooLarge
                                       : NisVerdict::kConsistent;
+  return s;
+}
+
+ConsistencyStats consistencyStats(std::span<const NisSample> samples, double window_s, double not_before_t_s) {
+  ConsistencyStats s;
+  std::size_t first = samples.size();
+  if (!samples.empty()) {
+    const double from_t_s = samples.back().t_s - window_s;
+    first = 0;
+    while (first < samples.size() && (samples[first].t_s <= from_t_s || samples[first].t_s < not_before_t_s)) ++first;
+  }
+  std::vector<double> accel, mag;
+  accel.reserve(samples.size() - first);
+  mag.reserve(samples.size() - first);
+  for (std::size_t i = first; i < samples.size(); ++i) {
+    accel.push_back(samples[i].accel_nis);
+    mag.push_back(samples[i].mag_nis);
+  }
+  s.accel = nisWindowStats(accel, kAccelNisDof);
+  s.mag = nisWindowStats(mag, kMagNisDof);
+  if (first < samples.size()) {
+    s.from_t_s = samples[first].t_s;
+    s.to_t_s = samples.back().t_s;
+  }
   return s;
 }
 

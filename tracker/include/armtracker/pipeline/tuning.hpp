@@ -20,6 +20,7 @@
 
 #include "armtracker/filter/filter_factory.hpp"
 #include "armtracker/filter/mag_trust.hpp"
+#include "armtracker/filter/robust_ukf.hpp"
 
 namespace armtracker::pipeline {
 
@@ -57,6 +58,21 @@ struct FilterDiagnosticsSample {
   // The filter config version in force for this sample (0 = the pipeline's own params).
   std::uint64_t config_version = 0;
 };
+
+// The NIS a robust filter's update reports, NaN where that update did not run: the accelerometer
+// when its correction was used, the heading when it was used or gated (a gated update has its
+// NIS, above the gate, too: leaving it out would hide a noise so small that every update is
+// gated away). One rule for the live diagnostics and auto-tune's evaluation (tuning/autotune.hpp).
+struct ReportedNis {
+  double accel_nis = std::numeric_limits<double>::quiet_NaN();
+  double mag_nis = std::numeric_limits<double>::quiet_NaN();
+};
+inline ReportedNis reportedNis(const RobustUkfDiagnostics& d) {
+  ReportedNis r;
+  if (d.accel_used && std::isfinite(d.accel_nis)) r.accel_nis = d.accel_nis;
+  if ((d.mag_used || d.mag_nis > 0.0) && std::isfinite(d.mag_nis)) r.mag_nis = d.mag_nis;
+  return r;
+}
 
 // A ring of seqlock slots for a trivially copyable T: push() from one producer, snapshot()
 // from any thread; the same scheme as HistoryRing (arm_state.hpp), payload as relaxed atomic

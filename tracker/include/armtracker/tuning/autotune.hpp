@@ -10,7 +10,11 @@
 // golden-section search on [p₀ / range, p₀ · range] (log scale: the noises span decades, and
 // NIS scales with 1/σ², so J is close to a parabola in ln σ). Deterministic: the same
 // recording and params give the same result.
+//
+// Truth is never used by the fit: a recording's truth columns, where it has them, give only the
+// orientation RMSE reported beside it for information.
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +22,7 @@
 #include "armtracker/filter/robust_ukf.hpp"
 #include "armtracker/io/arm_recording.hpp"
 #include "armtracker/tracking/arm_tracking.hpp"
+#include "armtracker/tuning/nis.hpp"
 
 namespace armtracker::tuning {
 
@@ -42,11 +47,10 @@ struct AutoTuneParams {
 };
 
 struct NisSummary {
-  double accel_mean = 0.0;  // mean NIS over the samples where the update ran
-  double mag_mean = 0.0;
-  std::size_t accel_count = 0;
-  std::size_t mag_count = 0;
-  double cost = 0.0;        // J above; a sensor without samples adds nothing
+  // Both the one statistic of nis.hpp (consistencyStats), after the skipped first seconds:
+  ConsistencyStats whole;   // over the rest of the run: what the cost J is made of
+  ConsistencyStats window;  // over its last kNisWindow_s: what the live meter shows
+  double cost = 0.0;        // J above, of `whole`; a sensor without samples adds nothing
 };
 // Runs the robust filter (east-north-up initialisation) over the recording's IMU samples.
 NisSummary evaluateNis(const ArmRecording& recording, const RobustUkfParams& params, double skip_initial_s);
@@ -54,13 +58,17 @@ NisSummary evaluateNis(const ArmRecording& recording, const RobustUkfParams& par
 struct AutoTuneResult {
   RobustUkfParams params;     // the start params with the tuned noises replaced
   NisSummary before, after;
-  // With truth in the recording: the upper-arm orientation RMSE of the whole tracking
-  // (trackRecording, the given tracking params with these filter params), degrees.
+  // With truth in the recording, for information only (the fit never reads truth): the
+  // upper-arm orientation RMSE of the whole tracking (trackRecording, the given tracking params
+  // with these filter params), degrees. Unset without truth, or where the tracking cannot run
+  // (a recording with no still T-pose for the kTPose init).
   std::optional<double> orientation_rmse_before_deg, orientation_rmse_after_deg;
   int evaluations = 0;        // filter runs of the search
 };
+// Called after each filter run of the search: runs done so far and the total the search makes.
+using AutoTuneProgress = std::function<void(int evaluations_done, int evaluations_total)>;
 // Throws std::invalid_argument for bad params or a recording with fewer than 2 samples.
 AutoTuneResult autoTune(const ArmRecording& recording, const ArmTrackingParams& tracking,
-                        const AutoTuneParams& params = {});
+                        const AutoTuneParams& params = {}, const AutoTuneProgress& progress = {});
 
 }  // namespace armtracker::tuning

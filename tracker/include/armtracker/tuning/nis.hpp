@@ -6,6 +6,7 @@
 // says the filter believes itself more than it should (noise too small); well below, the noise
 // is set too large and the filter ignores good measurements.
 #include <cstddef>
+#include <limits>
 #include <span>
 
 namespace armtracker::tuning {
@@ -44,5 +45,36 @@ struct NisWindowStats {
 // innovations of a low-passed measurement are correlated from sample to sample, so the tight
 // band of a mean of independent χ² samples would call every real filter inconsistent.
 NisWindowStats nisWindowStats(std::span<const double> nis, int dof);
+
+// The robust filter's two NIS (pipeline/tuning.hpp, FilterDiagnosticsSample): the gravity
+// direction (its radial residual is second order) and the magnetometer heading.
+constexpr int kAccelNisDof = 2;
+constexpr int kMagNisDof = 1;
+
+// The window of the consistency statistic: the samples of the last 10 s (by time stamp) before
+// the newest. The live meter shows it over the pipeline's newest samples, and auto-tune and
+// `tune --check` report it over the end of the run they evaluate, so the three agree. Long
+// enough that a mean over it is steady (a few hundred updates at 100 Hz even with the heading
+// gated half the time), short enough that a moved slider shows within seconds.
+constexpr double kNisWindow_s = 10.0;
+
+// One sample's NIS, NaN where that update did not run.
+struct NisSample {
+  double t_s = 0.0;
+  double accel_nis = std::numeric_limits<double>::quiet_NaN();
+  double mag_nis = std::numeric_limits<double>::quiet_NaN();
+};
+
+struct ConsistencyStats {
+  NisWindowStats accel, mag;  // dof kAccelNisDof and kMagNisDof
+  // The time span of the samples in the window, s; both 0 when it holds none.
+  double from_t_s = 0.0, to_t_s = 0.0;
+};
+// The one statistic of the meter and of auto-tune's evaluation: nisWindowStats of each NIS over
+// the samples (in time order) with t_s > newest t_s - window_s and t_s >= not_before_t_s (a
+// fresh filter's first seconds, which its initial covariance sets, left out). window_s = ∞
+// takes all of them.
+ConsistencyStats consistencyStats(std::span<const NisSample> samples, double window_s = kNisWindow_s,
+                                  double not_before_t_s = -std::numeric_limits<double>::infinity());
 
 }  // namespace armtracker::tuning

@@ -54,13 +54,16 @@ struct FilterView {
   FilterConfig config{};                 // the newest submitted (or the start) config
   std::uint64_t submitted_version = 0, applied_version = 0;
   std::vector<pipeline::FilterDiagnosticsSample> diagnostics;  // oldest first
-  tuning::NisWindowStats accel_nis{}, mag_nis{};               // over `diagnostics`
+  // The consistency statistic over the last tuning::kNisWindow_s of `diagnostics`
+  // (tuning::consistencyStats, what auto-tune reports too).
+  tuning::NisWindowStats accel_nis{}, mag_nis{};
   // Per diagnostics sample that carries the source's truth (the simulator, a replayed
   // recording with truth columns); empty without truth.
   std::vector<float> orientation_error_deg;  // upper arm, geodesic angle
   std::vector<float> wrist_error_cm;         // wrist position (eq. (6)), shoulder at the origin
   std::vector<std::string> presets;
-  bool auto_tune_available = false;      // a replayed recording is loaded
+  bool auto_tune_available = false;      // a source runs, the robust filter, no auto-tune running
+  std::string auto_tune_on;              // "the recording" (a replay) or "the last 30 s"
   std::string status;                    // the last preset / auto-tune result
 };
 struct FilterEdits {
@@ -74,13 +77,17 @@ struct NoisePanelState {
   int plot = 0;  // 0 NIS, 1 raw gyro, 2 raw accel, 3 raw mag, 4 heading innovation, 5 errors vs truth
 };
 void drawNoisePanel(const FilterView& view, FilterEdits& edits, NoisePanelState& state);
-// The consistency meter's colour and words for one sensor, for the panel and the tests.
+// The consistency meter's colour and words for one sensor, for the panel and the tests. The
+// colour shows the direction: green consistent, red a mean NIS too large (noise too small, the
+// filter overconfident), blue too small (noise too large, underconfident), grey no data.
+enum class MeterColour { kGrey, kGreen, kRed, kBlue };
 struct NisMeter {
-  float fill = 0.0f;   // bar fill, [0, 1]: 0.5 at mean = dof, log scale over [dof/10, 10 dof]
-  bool ok = false;
-  std::string text;
+  float fill = 0.0f;   // bar fill, [0, 1]: 0.5 at mean = dof, log scale over [dof/1000, 1000 dof]
+  MeterColour colour = MeterColour::kGrey;
+  std::string overlay;  // on the bar: "accel: mean 0.00612 (dof 2)"
+  std::string text;     // under it: the verdict, mean/dof and the share inside the band
 };
-NisMeter nisMeter(const tuning::NisWindowStats& stats, int dof);
+NisMeter nisMeter(const char* label, const tuning::NisWindowStats& stats, int dof);
 
 // ---- device ----
 enum class SourceKind { kSimulator, kSerial, kVirtualDevice, kReplay };

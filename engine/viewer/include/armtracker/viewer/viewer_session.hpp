@@ -52,6 +52,20 @@ struct RecorderHooks {
   bool available() const { return static_cast<bool>(start) && static_cast<bool>(stop); }
 };
 
+// Auto-tune on a live source (the simulator, a device) fits the noises to the pipeline's last
+// kAutoTuneWindow_s of samples: 30 s, inside the diagnostics ring's 41 s at 100 Hz
+// (pipeline::TuningChannel::kDiagnosticsCapacity), long enough for the search's skipped first
+// 3 s plus the meter's 10 s window twice over. It refuses a window shorter than
+// kAutoTuneMinWindow_s (just after a connect): the 3 s skip and one meter window.
+constexpr double kAutoTuneWindow_s = 30.0;
+constexpr double kAutoTuneMinWindow_s = 13.0;
+
+// The recording auto-tune runs on from the diagnostics ring (oldest first): the raw IMU
+// readings of the samples in the last `window_s` seconds before the newest, with the
+// potentiometer where every one has it. No truth: G of the live run is not the G a tracking
+// of this window would find, and the fit never reads truth anyway.
+ArmRecording recordingFromDiagnostics(const std::vector<pipeline::FilterDiagnosticsSample>& ring, double window_s);
+
 class ViewerSession {
  public:
   // `simulator` is what a "simulator" request runs. Starts nothing until connect().
@@ -121,6 +135,8 @@ class ViewerSession {
   calibration::CalibrationWizard wizard_;
   std::uint64_t wizard_seen_counter_ = 0;
   std::future<tuning::AutoTuneResult> auto_tune_;
+  std::string auto_tune_on_;        // what it runs on: "the recording", "the last 30 s of the simulator"
+  RobustUkfParams auto_tune_start_;  // the params it started from
   bool recording_active_ = false;
   bool recording_failed_ = false;  // recording_status_ is an error
   std::string recording_file_;
