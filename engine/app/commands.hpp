@@ -19,6 +19,7 @@ using Commands = std::vector<Command>;
 void addView(CLI::App& app, Commands& commands);
 void addScreenshot(CLI::App& app, Commands& commands);
 void addTrack(CLI::App& app, Commands& commands);  // and evaluate
+void addTune(CLI::App& app, Commands& commands);
 void addVirtualDevice(CLI::App& app, Commands& commands);
 void addSimulate(CLI::App& app, Commands& commands);
 void addBench(CLI::App& app, Commands& commands);  // bench broad; bench arm through addBenchArm

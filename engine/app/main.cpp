@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
       "failure, 2 bad input (usage, or a file that cannot be used: its message names the file,\n"
       "line or field and what was expected).");
   Commands commands;
-  for (const auto add : {addEstimate, addBench, addSimulate, addTrack, addView, addScreenshot, addMakeModel,
+  for (const auto add : {addEstimate, addBench, addSimulate, addTrack, addTune, addView, addScreenshot, addMakeModel,
                          addVirtualDevice, addExport, addExercise, addHistory}) {
     add(app, commands);
   }
