@@ -1,6 +1,9 @@
 // The Tuning tab in the real window: nothing cut off at the column's edge, a moved slider is
 // applied by the tracker, auto-tune says what it fits (and runs on the live simulator), and the
 // simulator's truth is plotted.
+#include <cstdlib>
+#include <filesystem>
+
 #include "window_test_support.hpp"
 
 namespace armtracker::test {
@@ -95,8 +98,12 @@ TEST_CASE("window: Tuning: auto-tune on the live simulator fits its last 30 s an
   // The meter's bar is drawn in its verdict's colour: green, red (NIS too large) or blue (too small).
   w.waitFrames(3);
   const std::string accel_text = w.text("tuning.meter.accel.text");
-  const auto bar = w.item("meter: accel");
+  const auto bar = w.reveal("meter: accel");  // scrolled back up from the button
   const std::filesystem::path shot = w.screenshot("tuning-meter.png");
+  if (const char* keep = std::getenv("ARMTRACKER_WINDOW_SHOTS")) {  // kept for a person to look at
+    std::filesystem::create_directories(keep);
+    std::filesystem::copy_file(shot, std::filesystem::path(keep) / shot.filename(), std::filesystem::copy_options::overwrite_existing);
+  }
   // The frame's tint, right of the fill unless the bar is full, and the fill itself at its left end.
   const Rgb left = RealWindow::meanColour(shot, static_cast<int>(bar[0]) + 2, static_cast<int>(bar[1]) + 3, 3,
                                           static_cast<int>(bar[3] - bar[1]) - 6);

@@ -36,7 +36,7 @@ ImU32 meterColour(MeterColour colour, float alpha) {
 void meterRow(const char* label, const tuning::NisWindowStats& stats, int dof) {
   const NisMeter meter = nisMeter(label, stats, dof);
   ImGui::PushStyleColor(ImGuiCol_PlotHistogram, meterColour(meter.colour, 1.0f));
-  ImGui::PushStyleColor(ImGuiCol_FrameBg, meterColour(meter.colour, 0.3f));
+  ImGui::PushStyleColor(ImGuiCol_FrameBg, meterColour(meter.colour, 0.4f));
   ImGui::ProgressBar(meter.fill, ImVec2(-1.0f, 0.0f), meter.overlay.c_str());
   probe::item(std::string("meter: ") + label);
   ImGui::PopStyleColor(2);
@@ -104,7 +104,8 @@ NisMeter nisMeter(const char* label, const tuning::NisWindowStats& stats, int do
   const char* direction = stats.verdict == tuning::NisVerdict::kNoiseTooSmall   ? "NIS too large: "
                           : stats.verdict == tuning::NisVerdict::kNoiseTooLarge ? "NIS too small: "
                                                                                 : "";
-  std::snprintf(text, sizeof text, "%s%s; mean/dof %.3g, %.3g%% inside the 95%% band [%.3g, %.3g]", direction,
+  // The numbers on a line of their own: ImGui's wrapping breaks at a '.', which would split one.
+  std::snprintf(text, sizeof text, "%s%s\nmean/dof %.3g, %.3g%% inside the 95%% band [%.3g, %.3g]", direction,
                 tuning::nisVerdictText(stats.verdict), stats.mean_over_dof, 100.0 * stats.fraction_inside, stats.band.lower,
                 stats.band.upper);
   meter.text = text;
