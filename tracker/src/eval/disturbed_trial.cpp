@@ -3,7 +3,6 @@
 #include <stdexcept>
 #include <vector>
 
-
 namespace armtracker::eval {
 
 namespace {
@@ -38,6 +37,7 @@ DisturbedTrialResult evaluateDisturbedTrial(const sim::BenchTrial& trial, const 
   for (const ArmTruth& truth : disturbed.recording.truth) q_true.push_back(truth.q_G_from_upperarm);
   DisturbedTrialResult out;
   out.errors = armErrors(disturbed.track, disturbed.recording);
+  out.consistency = attitudeConsistency(disturbed.track, disturbed.recording);
   out.deflection = headingDeflection(disturbed.track.t_s, disturbed.track.q_G_from_upperarm,
                                      twin.track.q_G_from_upperarm, d.start_s, d.end_s());
   out.twin_wander = headingDeflection(twin.track.t_s, twin.track.q_G_from_upperarm, q_true, d.start_s, d.end_s());

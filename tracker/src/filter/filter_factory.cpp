@@ -15,4 +15,6 @@ std::unique_ptr<OrientationFilter> makeFilter(std::string_view name, const Filte
   throw std::invalid_argument("unknown filter '" + std::string(name) + "', expected one of: " + known);
 }
 
+bool filterKeepsCovariance(std::string_view name) { return name == "robust" || name == "paper"; }
+
 }  // namespace armtracker

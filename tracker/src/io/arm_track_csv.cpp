@@ -1,5 +1,6 @@
 #include "armtracker/io/arm_track_csv.hpp"
 
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -8,12 +9,12 @@
 
 namespace armtracker::io {
 
-
 // 9 significant digits: ~1e-9 rad and nanometres, far below what the tracker resolves.
 constexpr int kDigits = 9;
 
-void writeArmTrackCsv(const std::filesystem::path& file, const ArmTrack& track) {
-  std::string text = "t,q_w,q_x,q_y,q_z,elbow_deg,elbow_x,elbow_y,elbow_z,wrist_x,wrist_y,wrist_z\n";
+void writeArmTrackCsv(const std::filesystem::path& file, const ArmTrack& track, const ArmTrackCsvColumns& columns) {
+  std::string text = "t,q_w,q_x,q_y,q_z,elbow_deg,elbow_x,elbow_y,elbow_z,wrist_x,wrist_y,wrist_z";
+  text += columns.attitude_std ? ",heading_std_deg,tilt_std_deg\n" : "\n";
   text.reserve(track.t_s.size() * 140);
   for (std::size_t i = 0; i < track.t_s.size(); ++i) {
     appendCsvNumber(text, track.t_s[i]);
@@ -22,6 +23,12 @@ void writeArmTrackCsv(const std::filesystem::path& file, const ArmTrack& track) 
     appendCsvNumber(text += ',', track.elbow_rad[i] * kDegPerRad, kDigits);
     for (int k = 0; k < 3; ++k) appendCsvNumber(text += ',', track.elbow_G_m[i](k), kDigits);
     for (int k = 0; k < 3; ++k) appendCsvNumber(text += ',', track.wrist_G_m[i](k), kDigits);
+    if (columns.attitude_std) {
+      const bool known = i < track.attitude_uncertainty.size() && track.attitude_uncertainty[i];
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      appendCsvNumber(text += ',', known ? headingStd_rad(*track.attitude_uncertainty[i]) * kDegPerRad : nan, kDigits);
+      appendCsvNumber(text += ',', known ? tiltStd_rad(*track.attitude_uncertainty[i]) * kDegPerRad : nan, kDigits);
+    }
     text += '\n';
   }
   writeTextFile(file, text);

@@ -52,6 +52,8 @@ Words pack(const ArmState& s) {
           s.yaw_resets,
           static_cast<std::uint64_t>(s.yaw_reset),
           word(s.last_yaw_reset_t_s),
+          word(s.heading_std_rad),
+          word(s.tilt_std_rad),
           word(s.arrival_time),
           word(s.publish_time)};
 }
@@ -71,8 +73,10 @@ ArmState unpack(const Words& w) {
   s.yaw_resets = w[20];
   s.yaw_reset = w[21] != 0;
   s.last_yaw_reset_t_s = number(w[22]);
-  s.arrival_time = timePoint(w[23]);
-  s.publish_time = timePoint(w[24]);
+  s.heading_std_rad = number(w[23]);
+  s.tilt_std_rad = number(w[24]);
+  s.arrival_time = timePoint(w[25]);
+  s.publish_time = timePoint(w[26]);
   return s;
 }
 

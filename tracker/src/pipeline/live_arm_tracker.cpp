@@ -20,6 +20,10 @@ ArmState LiveArmTracker::update(const RawSample& sample) {
   state.yaw_resets = out.yaw_resets;
   state.yaw_reset = out.yaw_reset;
   state.last_yaw_reset_t_s = out.last_yaw_reset_t_s;
+  if (out.attitude_uncertainty) {
+    state.heading_std_rad = headingStd_rad(*out.attitude_uncertainty);
+    state.tilt_std_rad = tiltStd_rad(*out.attitude_uncertainty);
+  }
   return state;
 }
 

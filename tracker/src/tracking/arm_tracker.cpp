@@ -33,6 +33,9 @@ void ArmTracker::reset() {
   filter_->reset();
   if (search_) search_->reset();
   reference_set_ = params_.init != InitMode::kTPose;
+  // ENU is absolute: as a frame it has no error of its own.
+  reference_covariance_enu_rad2_.reset();
+  if (reference_set_) reference_covariance_enu_rad2_ = Eigen::Matrix3d::Zero();
   q_imu_tpose_from_enu_.setIdentity();
   m_tilt_arm_from_imu_.setIdentity();
   frame_ = OutputFrame{};
@@ -48,6 +51,7 @@ void ArmTracker::fixReference(const Eigen::Quaterniond& q_enu_from_imu) {
   // G is the arm's frame at the end of the window: q_tpose is the filter's estimate there
   // (converged, rather than one raw sample), M the tilt from the window's mean specific force.
   q_imu_tpose_from_enu_ = q_enu_from_imu.conjugate();
+  reference_covariance_enu_rad2_ = filter_->attitudeCovariance();
   if (search_) {
     const TPoseMeans means = tposeMeans(search_->window());
     m_tilt_arm_from_imu_ = tiltAlignment(means);
@@ -106,6 +110,11 @@ ArmTrackerOutput ArmTracker::update(const ArmTrackerInput& input) {
   out.reference_set = reference_set_;
   if (reference_set_) {
     out.q_G_from_upperarm = frame_.upperArmInG(out.q_enu_from_imu);
+    const std::optional<Eigen::Matrix3d> covariance_enu_rad2 = filter_->attitudeCovariance();
+    if (covariance_enu_rad2 && reference_covariance_enu_rad2_) {
+      out.attitude_uncertainty =
+          attitudeUncertaintyInG(frame_.q_G_from_enu(), *covariance_enu_rad2, *reference_covariance_enu_rad2_);
+    }
   } else {
     out.tpose_check = search_->lastCheck();
   }

@@ -163,6 +163,9 @@ ArmTrack trackRecording(const ArmRecording& recording, const ArmTrackingParams& 
   track.q_G_from_upperarm.reserve(n);
   std::vector<Eigen::Quaterniond> q_enu_from_imu;
   q_enu_from_imu.reserve(n);
+  std::vector<std::optional<Eigen::Matrix3d>> covariance_enu_rad2;  // for hindsight's frame
+  covariance_enu_rad2.reserve(n);
+  track.attitude_uncertainty.reserve(n);
   bool reference_set = false;
   for (std::size_t i = 0; i < n; ++i) {
     ArmTrackerInput input;
@@ -181,6 +184,8 @@ ArmTrack trackRecording(const ArmRecording& recording, const ArmTrackingParams& 
     }
     if (out.yaw_reset) track.yaw_reset_indices.push_back(i);
     q_enu_from_imu.push_back(out.q_enu_from_imu);
+    covariance_enu_rad2.push_back(out.attitude_uncertainty ? tracker.filter().attitudeCovariance() : std::nullopt);
+    track.attitude_uncertainty.push_back(out.attitude_uncertainty);
     track.t_s.push_back(out.t_s);
     track.q_G_from_upperarm.push_back(out.q_G_from_upperarm);
     track.elbow_rad.push_back(out.elbow_rad);
@@ -209,6 +214,11 @@ ArmTrack trackRecording(const ArmRecording& recording, const ArmTrackingParams& 
     const Eigen::Quaterniond q = frame.upperArmInG(q_enu_from_imu[i]);
     const ArmPose pose = armPose(q, track.elbow_rad[i], params.geometry);
     track.q_G_from_upperarm[i] = q;
+    // The samples before G was fixed keep none: they are mapped into a G not yet measured.
+    if (covariance_enu_rad2[i]) {
+      track.attitude_uncertainty[i] =
+          attitudeUncertaintyInG(frame.q_G_from_enu(), *covariance_enu_rad2[i], *tracker.referenceCovarianceEnu());
+    }
     track.elbow_G_m[i] = pose.elbow_world_m;
     track.wrist_G_m[i] = pose.wrist_world_m;
   }

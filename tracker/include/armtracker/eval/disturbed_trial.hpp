@@ -11,6 +11,7 @@
 // (eval/heading_deflection.hpp with the twin as its reference): what the disturbance alone
 // did. The twin's own heading against the truth over the same window is kept beside it, so
 // the wandering is reported, not hidden.
+#include "armtracker/eval/consistency.hpp"
 #include "armtracker/eval/heading_deflection.hpp"
 #include "armtracker/sim/bench_suites.hpp"
 #include "armtracker/tracking/arm_tracking.hpp"
@@ -19,6 +20,7 @@ namespace armtracker::eval {
 
 struct DisturbedTrialResult {
   ArmErrors errors;                 // of the disturbed run against the truth
+  AttitudeConsistency consistency;  // of the disturbed run's covariance against the truth
   HeadingDeflection deflection;     // the disturbed run against its undisturbed twin
   HeadingDeflection twin_wander;    // the twin against the truth, from the second before the onset
 };

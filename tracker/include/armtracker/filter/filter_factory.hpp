@@ -38,4 +38,9 @@ std::vector<std::string> filterNames();
 // Throws std::invalid_argument listing the known names for an unknown one.
 std::unique_ptr<OrientationFilter> makeFilter(std::string_view name, const FilterConfig& config);
 
+// Whether makeFilter(name) keeps an attitude covariance (attitudeCovariance() set once it is
+// initialised): the UKFs do, Madgwick's filter does not. Known before any sample, so a command
+// that needs one can refuse at once. False for an unknown name.
+bool filterKeepsCovariance(std::string_view name);
+
 }  // namespace armtracker

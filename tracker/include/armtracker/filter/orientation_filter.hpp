@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "armtracker/sensors/imu_sample.hpp"
@@ -32,6 +33,10 @@ class OrientationFilter {
   // Times the filter found itself diverged and re-initialised (RobustUkf's monitor); a
   // filter without a monitor never does.
   virtual std::uint64_t divergenceResets() const { return 0; }
+  // The covariance of the attitude error, rad², as a left perturbation in the frame that
+  // orientation() maps into: q_true = exp(δθ) ⊗ orientation(), δθ ~ N(0, P). Empty for a filter
+  // that keeps none (Madgwick's) and until initialized().
+  virtual std::optional<Eigen::Matrix3d> attitudeCovariance() const { return std::nullopt; }
 };
 
 }  // namespace armtracker

@@ -81,6 +81,11 @@ class PaperUkf final : public OrientationFilter {
   bool initialized() const override { return state_.initialized; }
   const RejectionCounts& rejections() const override { return state_.rejections; }
   void reset() override;
+  // Its δθ is the same left perturbation in the world that orientation() maps into.
+  std::optional<Eigen::Matrix3d> attitudeCovariance() const override {
+    if (!state_.initialized) return std::nullopt;
+    return state_.covariance.topLeftCorner<3, 3>();
+  }
 
   const PaperUkfParams& params() const { return params_; }
   const PaperUkfState& state() const { return state_; }

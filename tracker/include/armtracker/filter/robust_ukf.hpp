@@ -224,6 +224,12 @@ class RobustUkf final : public OrientationFilter {
   void setState(const RobustUkfState& state) { state_ = state; }
   const RobustUkfDiagnostics& diagnostics() const { return diagnostics_; }
   std::uint64_t divergenceResets() const override { return state_.divergence_resets; }
+  // The state's δθ is in the world (ENU); orientation() is in the output frame, so it turns.
+  std::optional<Eigen::Matrix3d> attitudeCovariance() const override {
+    if (!state_.initialized) return std::nullopt;
+    const Eigen::Matrix3d r_output_from_world = state_.q_output_from_world.toRotationMatrix();
+    return r_output_from_world * state_.covariance.topLeftCorner<3, 3>() * r_output_from_world.transpose();
+  }
 
   void predict(const Eigen::Vector3d& gyro_sensor_rad_s, double dt_s);
   void correctAccel(const Eigen::Vector3d& accel_sensor_mps2, double dt_s);

@@ -57,6 +57,11 @@ struct ArmState {
   std::uint64_t yaw_resets = 0;
   bool yaw_reset = false;
   double last_yaw_reset_t_s = std::numeric_limits<double>::quiet_NaN();
+  // 1σ of q_G_from_upperarm's error about G's vertical (the heading) and per horizontal axis
+  // (the tilt), G's own uncertainty included (tracking/attitude_uncertainty.hpp), rad; NaN
+  // before G is fixed and for a filter that keeps no covariance (Madgwick's).
+  double heading_std_rad = std::numeric_limits<double>::quiet_NaN();
+  double tilt_std_rad = std::numeric_limits<double>::quiet_NaN();
   // When the sample's last byte reached this process, and when this state was published
   // (steady_clock). The viewer reports now − arrival_time as the sample's age at submit time.
   Clock::time_point arrival_time{};
@@ -66,7 +71,7 @@ struct ArmState {
 // A seqlock holding one ArmState. write() from one thread; read() from any.
 class StateSlot {
  public:
-  static constexpr std::size_t kWords = 25;  // ArmState's fields, one 64-bit word each
+  static constexpr std::size_t kWords = 27;  // ArmState's fields, one 64-bit word each
   void write(const ArmState& state);
   // Copies a consistent state; false if the writer was inside write() on every one of
   // max_attempts tries (the caller keeps its previous copy).

@@ -47,6 +47,10 @@ struct ArmTrackerOutput {
   std::uint64_t yaw_resets = 0;  // resets applied since the last reset()
   bool yaw_reset = false;        // this sample was one
   double last_yaw_reset_t_s = std::numeric_limits<double>::quiet_NaN();
+  // How uncertain q_G_from_upperarm is, G's own uncertainty included
+  // (tracking/attitude_uncertainty.hpp); empty before G is fixed and for a filter that keeps
+  // no covariance (OrientationFilter::attitudeCovariance).
+  std::optional<AttitudeUncertainty> attitude_uncertainty;
 };
 
 class ArmTracker {
@@ -67,6 +71,9 @@ class ArmTracker {
   // alignment (identity without a window), once G is fixed.
   const Eigen::Quaterniond& qImuTposeFromEnu() const { return q_imu_tpose_from_enu_; }
   const Eigen::Quaterniond& mountingTilt() const { return m_tilt_arm_from_imu_; }
+  // The filter's attitude covariance in ENU (rad²) at the estimate G was fixed from: zero where
+  // G is ENU itself (kAccMag), empty before G is fixed or for a filter that keeps none.
+  const std::optional<Eigen::Matrix3d>& referenceCovarianceEnu() const { return reference_covariance_enu_rad2_; }
   // The lever-arm fit over the motion so far (empty until G is fixed, or with the alignment off).
   std::optional<calibration::LeverArmFit> leverArmFit() const;
 
@@ -84,6 +91,7 @@ class ArmTracker {
   bool reference_set_ = false;
   Eigen::Quaterniond q_imu_tpose_from_enu_ = Eigen::Quaterniond::Identity();
   Eigen::Quaterniond m_tilt_arm_from_imu_ = Eigen::Quaterniond::Identity();
+  std::optional<Eigen::Matrix3d> reference_covariance_enu_rad2_;
   OutputFrame frame_;
   std::optional<calibration::LeverArmEstimator> lever_arm_;
   std::optional<ImuSample> previous_;  // the lever-arm fit's interval starts at it

@@ -16,6 +16,7 @@
 #include "armtracker/calibration/tpose.hpp"
 #include "armtracker/filter/filter_factory.hpp"
 #include "armtracker/tracking/arm_recording.hpp"
+#include "armtracker/tracking/attitude_uncertainty.hpp"
 #include "armtracker/kinematics/arm_kinematics.hpp"
 
 namespace armtracker {
@@ -71,6 +72,10 @@ struct ArmTrack {
   std::size_t reference_index = 0;
   // The samples at which a yaw reset re-aligned G's heading (each at or after reference_index).
   std::vector<std::size_t> yaw_reset_indices;
+  // Per sample, how uncertain q_G_from_upperarm is (tracking/attitude_uncertainty.hpp): unset
+  // before G was fixed (reference_index) and for a filter that keeps no covariance; the vector
+  // is empty for a track made elsewhere (from the live states).
+  std::vector<std::optional<AttitudeUncertainty>> attitude_uncertainty;
 };
 
 // A recording with no still T-pose window anywhere (trackRecording with kTPose). what()
@@ -164,6 +169,9 @@ class OutputFrame {
   // (the arm turned upside down: no T-pose) G is left as it is.
   void resetHeading(const Eigen::Quaterniond& q_enu_from_imu);
   const Eigen::Quaterniond& q_G_from_G0() const { return q_G_from_G0_; }
+  // Y ⊗ M ⊗ q_tpose⁻¹: what turns the filter's ENU into G (its covariance too:
+  // tracking/attitude_uncertainty.hpp).
+  Eigen::Quaterniond q_G_from_enu() const { return (q_G_from_G0_ * m_arm_from_imu_ * q_imu_tpose_from_enu_).normalized(); }
 
  private:
   Eigen::Quaterniond q_imu_tpose_from_enu_ = Eigen::Quaterniond::Identity();
