@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "armtracker/conventions.hpp"
+#include "armtracker/eval/consistency.hpp"
 #include "armtracker/eval/disturbed_trial.hpp"
 #include "armtracker/io/arm_recording.hpp"
 #include "armtracker/sim/bench_suites.hpp"
@@ -28,8 +29,10 @@ namespace {
 
 struct ErrorSum {
   ArmErrors sum{};
+  eval::ConsistencyMean consistency;
   int trials = 0;
-  void add(const ArmErrors& e) {
+  void add(const ArmErrors& e, const eval::AttitudeConsistency& c) {
+    consistency.add(c);
     sum.elbow_rmse_m += e.elbow_rmse_m;
     sum.wrist_rmse_m += e.wrist_rmse_m;
     sum.orientation_rmse_deg += e.orientation_rmse_deg;
@@ -57,23 +60,41 @@ void printRmseSuite(const std::vector<sim::BenchTrial>& trials, const ArmTrackin
                     std::size_t trials_before) {
   std::map<std::string, ErrorSum> by_motion, by_speed;
   ErrorSum all;
+  struct TrialRow {
+    sim::BenchTrial trial;
+    ArmErrors errors;
+    eval::AttitudeConsistency consistency;
+  };
+  std::vector<TrialRow> per_trial;
   for (const sim::BenchTrial& trial : trials) {
     progress.update(++trials_before);
     const ArmRecording recording = trialRecording(trial, params.geometry);
-    const ArmErrors e = armErrors(trackRecording(recording, params), recording);
-    by_motion[std::string(sim::motionName(trial.motion.motion))].add(e);
-    by_speed[std::string(sim::speedName(trial.motion.speed))].add(e);
-    all.add(e);
+    const ArmTrack track = trackRecording(recording, params);
+    const ArmErrors e = armErrors(track, recording);
+    const eval::AttitudeConsistency c = eval::attitudeConsistency(track, recording);
+    by_motion[std::string(sim::motionName(trial.motion.motion))].add(e, c);
+    by_speed[std::string(sim::speedName(trial.motion.speed))].add(e, c);
+    all.add(e, c);
+    per_trial.push_back({trial, e, c});
   }
   progress.clear();  // the table goes where the progress line was
-  std::printf("\nfilter '%s': mean of per-trial RMSE\n", params.filter_name.c_str());
+  std::printf("\nfilter '%s': per trial\n", params.filter_name.c_str());
   printArmErrorHeader("");
-  for (const auto& [label, sum] : by_motion) printArmErrors(label.c_str(), sum.mean());
-  for (const auto speed : sim::kAllSpeeds) {
-    const std::string label = "speed " + std::string(sim::speedName(speed));
-    printArmErrors(label.c_str(), by_speed[std::string(sim::speedName(speed))].mean());
+  for (const TrialRow& row : per_trial) {
+    const std::string label = std::string(sim::motionName(row.trial.motion.motion)) + " " +
+                              std::string(sim::speedName(row.trial.motion.speed)) + " seed " +
+                              std::to_string(row.trial.motion.seed);
+    printArmErrors(label.c_str(), row.errors, row.consistency);
   }
-  printArmErrors("all trials", all.mean());
+  std::printf("\nfilter '%s': mean of per-trial RMSE, NEES and heading within 2 sigma\n", params.filter_name.c_str());
+  printArmErrorHeader("");
+  for (const auto& [label, sum] : by_motion) printArmErrors(label.c_str(), sum.mean(), sum.consistency.mean());
+  for (const auto speed : sim::kAllSpeeds) {
+    const ErrorSum& sum = by_speed[std::string(sim::speedName(speed))];
+    const std::string label = "speed " + std::string(sim::speedName(speed));
+    printArmErrors(label.c_str(), sum.mean(), sum.consistency.mean());
+  }
+  printArmErrors("all trials", all.mean(), all.consistency.mean());
 }
 
 std::string degrees(const std::optional<double>& value) {
@@ -83,9 +104,24 @@ std::string degrees(const std::optional<double>& value) {
   return text;
 }
 
+// The consistency columns (eval/consistency.hpp): "-" for a filter that keeps no covariance.
+std::string neesText(const eval::AttitudeConsistency& c) {
+  char text[16];
+  if (c.samples == 0) return "-";
+  std::snprintf(text, sizeof text, "%.2f", c.nees_mean);
+  return text;
+}
+
+std::string withinText(const eval::AttitudeConsistency& c) {
+  char text[16];
+  if (c.samples == 0) return "-";
+  std::snprintf(text, sizeof text, "%.1f", c.heading_within_2sigma * 100.0);
+  return text;
+}
+
 const std::vector<std::string> kDefaultFilters = {"robust", "paper"};
 
-const char* const kDisturbedRow = "%-26s %-6s %4s %6s %5s %6s %5s %5s %5s %6s %6s %6s %6s %6s %6s %6s %7s\n";
+const char* const kDisturbedRow = "%-26s %-6s %4s %6s %5s %6s %5s %5s %5s %6s %6s %6s %6s %6s %6s %6s %7s %6s %7s\n";
 
 // The disturbed suite: per trial the disturbance, the arm's RMSE and the heading deflection
 // against the undisturbed twin (eval/disturbed_trial.hpp), then the means and the worst residuals.
@@ -96,8 +132,8 @@ void printDisturbedSuite(const std::vector<sim::BenchTrial>& trials, const ArmTr
               "wander: that twin's own heading change against the truth from before the onset to +5 s\n",
               params.filter_name.c_str());
   std::printf(kDisturbedRow, "motion", "speed", "seed", "uT", "at s", "for s", "ramp", "sway", "iron", "elbow", "wrist",
-              "peak", "+1 s", "+2 s", "+5 s", "final", "wander");
-  std::printf(kDisturbedRow, "", "", "", "", "", "", "s", "deg", "uT", "cm", "cm", "", "", "", "", "", "");
+              "peak", "+1 s", "+2 s", "+5 s", "final", "wander", "NEES", "hdg 2sd");
+  std::printf(kDisturbedRow, "", "", "", "", "", "", "s", "deg", "uT", "cm", "cm", "", "", "", "", "", "", "3 dof", "%");
   ErrorSum errors;
   double peak_sum_deg = 0.0;
   double left_sum_deg[3] = {0.0, 0.0, 0.0};
@@ -128,8 +164,9 @@ void printDisturbedSuite(const std::vector<sim::BenchTrial>& trials, const ArmTr
                 numbers[3], numbers[4], numbers[5], numbers[6], numbers[7], degrees(deflection.peak_deg).c_str(),
                 degrees(deflection.left_1s_deg).c_str(), degrees(deflection.left_2s_deg).c_str(),
                 degrees(deflection.left_5s_deg).c_str(), degrees(deflection.final_deg).c_str(),
-                degrees(result.twin_wander.left_5s_deg).c_str());
-    errors.add(e);
+                degrees(result.twin_wander.left_5s_deg).c_str(), neesText(result.consistency).c_str(),
+                withinText(result.consistency).c_str());
+    errors.add(e, result.consistency);
     peak_sum_deg += deflection.peak_deg;
     if (d.stays()) {
       worst_final_stays = std::max(worst_final_stays, {deflection.final_deg, label});
@@ -149,7 +186,8 @@ void printDisturbedSuite(const std::vector<sim::BenchTrial>& trials, const ArmTr
   std::snprintf(wrist, sizeof wrist, "%.2f", mean.wrist_rmse_m * 100.0);
   std::printf(kDisturbedRow, "mean", "", "", "", "", "", "", "", "", elbow, wrist,
               degrees(meanOf(peak_sum_deg, errors.trials)).c_str(), degrees(meanOf(left_sum_deg[0], temporary)).c_str(),
-              degrees(meanOf(left_sum_deg[1], temporary)).c_str(), degrees(meanOf(left_sum_deg[2], temporary)).c_str(), "", "");
+              degrees(meanOf(left_sum_deg[1], temporary)).c_str(), degrees(meanOf(left_sum_deg[2], temporary)).c_str(), "", "",
+              neesText(errors.consistency.mean()).c_str(), withinText(errors.consistency.mean()).c_str());
   if (worst_left_5s.first >= 0.0) {
     std::printf("worst +5 s: %.2f deg (%s)\n", worst_left_5s.first, worst_left_5s.second.c_str());
   }
@@ -225,7 +263,10 @@ void addBenchArm(CLI::App& bench, Commands& commands) {
       "disturbance that turns the field's heading at a nearly constant norm (5-40 uT, 0.2-2 s ramps,\n"
       "1.5-20 s or staying; some with trunk sway and hard iron up to 5 uT) and prints per trial and in\n"
       "the mean the elbow / wrist RMSE and the heading deflection (deg): its peak during the\n"
-      "disturbance and what is left 1, 2 and 5 s after it has gone (and at the end).");
+      "disturbance and what is left 1, 2 and 5 s after it has gone (and at the end).\n"
+      "Every suite also prints whether the covariance is honest against the truth, over the samples\n"
+      "after G is fixed: the attitude NEES mean (3 dof: 3 when honest) and the percentage of samples\n"
+      "whose heading error is within +-2 sigma (95.4 when honest); '-' for a filter without one.");
   command->add_option("--suite", args->suite, "the suite (default clean)")->type_name("clean|disturbed|hard-iron");
   addNumber(*command, "--seeds", args->seeds, "N", "clean and hard-iron: seeds 1..N (default 2)");
   addTrackingOptions(*command, args->tracking, FilterCount::kEach, kDefaultFilters);

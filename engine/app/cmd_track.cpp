@@ -32,9 +32,12 @@ struct TrackArgs {
   std::string out;
   std::optional<double> seconds;
   std::vector<std::string> yaw_resets_s;
+  bool with_std = false;
   TrackingArgs tracking;
   DeviceArgs device_options;
 };
+
+io::ArmTrackCsvColumns trackColumns(const TrackArgs& args) { return {.attitude_std = args.with_std}; }
 
 // track --device: the live pipeline (the same LiveArmTracker as the viewer) for `seconds` of
 // wall time; every state past the T-pose window goes to the CSV, the link statistics to stderr.
@@ -53,6 +56,11 @@ int trackDevice(const TrackArgs& args, const ArmTrackingParams& tracking) {
     track.elbow_rad.push_back(s.elbow_rad);
     track.elbow_G_m.push_back(s.elbow_G_m);
     track.wrist_G_m.push_back(s.wrist_G_m);
+    // The state carries the two stds only: a covariance level in G with just those.
+    AttitudeUncertainty u;
+    u.covariance_G_rad2.diagonal() << s.tilt_std_rad * s.tilt_std_rad, s.tilt_std_rad * s.tilt_std_rad,
+        s.heading_std_rad * s.heading_std_rad;
+    track.attitude_uncertainty.push_back(std::isnan(s.heading_std_rad) ? std::nullopt : std::optional(u));
   };
   pipeline::DeviceSourceParams source = deviceSource(args.device_options, device);
   source.require_at_open = true;
@@ -112,13 +120,17 @@ int trackDevice(const TrackArgs& args, const ArmTrackingParams& tracking) {
                  device.c_str(), seconds, tracking.tpose_alignment_s);
     return 1;
   }
-  io::writeArmTrackCsv(out, track);
+  io::writeArmTrackCsv(out, track, trackColumns(args));
   std::fprintf(stderr, "%s: %zu samples tracked -> %s\n", device.c_str(), track.t_s.size(), out.c_str());
   return 0;
 }
 
 int runTrack(const TrackArgs& args) {
   const ArmTrackingParams params = trackingParams(args.tracking);
+  if (args.with_std && !filterKeepsCovariance(params.filter_name)) {
+    throw UsageError("--with-std: filter '" + params.filter_name +
+                     "' keeps no covariance, so there is no std to write (expected --filter robust or paper)");
+  }
   if (args.device) {
     if (args.in) throw UsageError("--in and --device: give one input");
     if (!args.yaw_resets_s.empty()) throw UsageError("--yaw-reset-at goes with --in (a recording's time)");
@@ -134,7 +146,7 @@ int runTrack(const TrackArgs& args) {
   }
   addYawResets(args.yaw_resets_s, recording, in);
   const ArmTrack track = trackRecordingFile(recording, params, in);
-  io::writeArmTrackCsv(args.out, track);
+  io::writeArmTrackCsv(args.out, track, trackColumns(args));
   std::fprintf(stderr, "%s: %zu samples tracked -> %s\n%s: %s\n", in.c_str(), recording.samples.size(), args.out.c_str(),
                in.c_str(), leverArmSummary(track).c_str());
   if (const std::string resets = yawResetSummary(track); !resets.empty()) std::fprintf(stderr, "%s: %s\n", in.c_str(), resets.c_str());
@@ -157,7 +169,7 @@ int runEvaluate(const EvaluateArgs& args) {
   const ArmErrors e = armErrors(track, recording);
   std::printf("%s\n", leverArmSummary(track).c_str());
   printArmErrorHeader("RMSE");
-  printArmErrors(in.c_str(), e);
+  printArmErrors(in.c_str(), e, eval::attitudeConsistency(track, recording));
   std::printf("%-34s %8.2f %8.2f\n", "paper (Xsens MVN, Section IV)", 4.0, 10.0);
   return 0;
 }
@@ -176,6 +188,9 @@ void addTrack(CLI::App& app, Commands& commands) {
       "it, else pot_raw with the potentiometer calibration. The recording's yaw resets ('# yaw_reset\n"
       "t_s=T' lines, as the viewer records its Yaw reset) and each --yaw-reset-at T turn G about the\n"
       "vertical from that sample on, so the upper arm's heading there is the T-pose's (0).\n"
+      "--with-std adds heading_std_deg,tilt_std_deg: the 1 sigma of the upper arm's attitude error\n"
+      "about G's vertical (G's own uncertainty from the T-pose included) and per horizontal axis, nan\n"
+      "before G is fixed; the robust and paper filters keep the covariance they come from.\n"
       "With --device it tracks live from a serial port (the tracker's dongle, or virtual-device)\n"
       "without a window, writes the samples after the T-pose window, and prints the link statistics\n"
       "(rate, lost frames, CRC failures, resyncs, reconnects, latency) on stderr, every 5 s and at the\n"
@@ -186,6 +201,8 @@ void addTrack(CLI::App& app, Commands& commands) {
   command->add_option("--in", args->in, "the recording tracked")->type_name("REC.csv");
   command->add_option("--device", args->device, "instead of --in: a tracker live on this serial port")->type_name("PATH");
   command->add_option("--out", args->out, "the tracked arm written")->type_name("ARM.csv")->required();
+  command->add_flag("--with-std", args->with_std,
+                    "add the columns heading_std_deg,tilt_std_deg (1 sigma of the attitude error, deg)");
   addTrackingOptions(*command, args->tracking);
   addYawResetOption(*command, args->yaw_resets_s);
   const std::string device_group = "Device options (with --device)";
