@@ -64,6 +64,7 @@ struct ScreenshotArgs {
   std::string out;
   std::optional<std::string> quat;
   std::optional<double> elbow_deg;
+  std::optional<double> heading_std_deg;
   std::optional<std::string> replay;
   std::optional<double> at_s;
   bool panels = false;
@@ -85,7 +86,14 @@ int runScreenshot(const ScreenshotArgs& args) {
   if (from_pose) {
     now.q_G_from_upperarm = parseQuaternion(*args.quat);
     now.elbow_rad = args.elbow_deg.value_or(0.0) * kRadPerDeg;
+    if (args.heading_std_deg) {
+      if (!(*args.heading_std_deg > 0.0 && *args.heading_std_deg <= 90.0)) {
+        throw UsageError("--heading-std: " + std::to_string(*args.heading_std_deg) + ", expected a value in (0, 90] deg");
+      }
+      now.heading_std_rad = *args.heading_std_deg * kRadPerDeg;
+    }
   } else {
+    if (args.heading_std_deg) throw UsageError("--heading-std goes with --quat (a replay draws the tracked std)");
     const std::string& replay = *args.replay;
     const double at_s = args.at_s.value_or(0.0);
     const ArmRecording recording = io::readArmRecording(replay);
@@ -128,11 +136,14 @@ void addScreenshot(CLI::App& app, Commands& commands) {
       app.add_subcommand("screenshot", "render one frame headless (EGL) to a PNG: a given pose, or a recording at time T");
   command->footer(
       "Give either --quat and --elbow, or --replay and --at; --replay tracks the recording and draws its\n"
-      "state at T seconds with the last 4 s of elbow and wrist paths.");
+      "state at T seconds with the last 4 s of elbow and wrist paths. --heading-fan draws the heading's\n"
+      "+-2 sigma as a faint fan at the elbow: the tracked std with --replay, --heading-std with --quat.");
   command->add_option("--out", args->out, "the frame written")->type_name("FILE.png")->required();
   command->add_option("--quat", args->quat, "q_u, the upper arm's orientation in the paper's frame G (identity = the T-pose)")
       ->type_name("W,X,Y,Z");
   addNumber(*command, "--elbow", args->elbow_deg, "DEG", "with --quat: the elbow's flexion (default 0)");
+  addNumber(*command, "--heading-std", args->heading_std_deg, "DEG",
+            "with --quat and --heading-fan: the heading's 1 sigma the fan shows (default none: no fan)");
   command->add_option("--replay", args->replay, "the recording drawn")->type_name("REC.csv");
   addNumber(*command, "--at", args->at_s, "T", "with --replay: the time drawn, s (default 0)");
   command->add_flag("--panels", args->panels, "draw the viewer's ImGui panels over the frame, docked at the right");

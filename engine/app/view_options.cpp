@@ -19,6 +19,8 @@ void addViewOptions(CLI::App& command, ViewArgs& args) {
       ->capture_default_str();
   command.add_flag("--no-trails", args.no_trails, "no elbow and wrist trails");
   command.add_flag("--no-gizmo", args.no_gizmo, "no sensor axes");
+  command.add_flag("--heading-fan", args.heading_fan,
+                   "the heading uncertainty as a faint fan at the elbow, +-2 sigma about the vertical (H in the window)");
 }
 
 ViewOptions viewOptions(const ViewArgs& args) {
@@ -37,6 +39,7 @@ ViewOptions viewOptions(const ViewArgs& args) {
   if (const auto& rig = args.rig_file) o.rig = assets::parseRigOverrides(io::readTextFile(*rig), *rig);
   o.scene.trails = !args.no_trails;
   o.scene.sensor_gizmo = !args.no_gizmo;
+  o.scene.heading_fan = args.heading_fan;
   return o;
 }
 
@@ -50,7 +53,12 @@ gfx::OrbitCamera cameraFor(const view::ArmView& view, const std::string& preset,
 
 std::vector<view::ArmPoseSample> poseSamples(const ArmTrack& track) {
   std::vector<view::ArmPoseSample> samples(track.t_s.size());
-  for (std::size_t i = 0; i < samples.size(); ++i) samples[i] = {track.t_s[i], track.q_G_from_upperarm[i], track.elbow_rad[i]};
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    samples[i] = {track.t_s[i], track.q_G_from_upperarm[i], track.elbow_rad[i]};
+    if (i < track.attitude_uncertainty.size() && track.attitude_uncertainty[i]) {
+      samples[i].heading_std_rad = headingStd_rad(*track.attitude_uncertainty[i]);
+    }
+  }
   return samples;
 }
 

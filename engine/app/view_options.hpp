@@ -19,9 +19,10 @@ struct ViewArgs {
   std::optional<std::string> rig_file;
   bool no_trails = false;
   bool no_gizmo = false;
+  bool heading_fan = false;
 };
 
-// --size, --model, --camera, --rig, --no-trails, --no-gizmo.
+// --size, --model, --camera, --rig, --no-trails, --no-gizmo, --heading-fan.
 void addViewOptions(CLI::App& command, ViewArgs& args);
 
 struct ViewOptions {

@@ -21,7 +21,7 @@ struct TrackerSnapshot {
 TrackerSnapshot snapshot(const pipeline::Pipeline& pipeline, double trail_seconds, std::vector<pipeline::ArmState>& scratch) {
   TrackerSnapshot s;
   s.state = pipeline.latest();
-  s.now = {s.state.t_s, s.state.q_G_from_upperarm, s.state.elbow_rad};
+  s.now = {s.state.t_s, s.state.q_G_from_upperarm, s.state.elbow_rad, s.state.heading_std_rad};
   pipeline.historySeconds(scratch, trail_seconds);
   s.history.reserve(scratch.size());
   for (const auto& h : scratch) s.history.push_back({h.t_s, h.q_G_from_upperarm, h.elbow_rad});

@@ -133,7 +133,7 @@ FrameStats runViewerWindow(viewer::ViewerSession& session, const ArmTrackingPara
   const auto start = Clock::now();
   std::fprintf(stderr,
                "viewer: drag to orbit (left), pan (right); wheel zooms; 1 front, 2 side, 3 top, 4 three-quarter; T trails, G "
-               "gizmo; Y yaw reset (arm in T-pose); P panels; Ctrl+plus / Ctrl+minus text size; shaders reload when saved; Esc quits\n");
+               "gizmo; H heading fan; Y yaw reset (arm in T-pose); P panels; Ctrl+plus / Ctrl+minus text size; shaders reload when saved; Esc quits\n");
   while (!window.shouldClose()) {
     const auto frame_start = Clock::now();
     if (run.seconds > 0.0 && std::chrono::duration<double>(frame_start - start).count() >= run.seconds) break;
@@ -161,6 +161,7 @@ FrameStats runViewerWindow(viewer::ViewerSession& session, const ArmTrackingPara
         case gfx::Key::k4: camera.applyPreset(gfx::CameraPreset::kThreeQuarter, viewer.rightArm()); break;
         case gfx::Key::kT: scene_options.trails = !scene_options.trails; break;
         case gfx::Key::kG: scene_options.sensor_gizmo = !scene_options.sensor_gizmo; break;
+        case gfx::Key::kH: scene_options.heading_fan = !scene_options.heading_fan; break;
         case gfx::Key::kP: viewer.togglePanels(); break;
         case gfx::Key::kY: yaw_reset_key = true; break;
         default: break;

@@ -245,6 +245,57 @@ TEST_CASE("cli: simulate, then track and evaluate the recording") {
   CHECK(plain.output.find("lever-arm alignment: off") != std::string::npos);
 }
 
+TEST_CASE("cli: track --with-std adds heading_std_deg and tilt_std_deg, nan before G, and madgwick refuses it") {
+  TempDir dir;
+  const fs::path rec = dir / "rec.csv";
+  REQUIRE(run("simulate --motion reach_forward --speed medium --seconds 8 --seed 3 --out " + rec.string()).status == 0);
+  const fs::path plain = dir / "plain.csv", with_std = dir / "std.csv";
+  REQUIRE(run("track --in " + rec.string() + " --out " + plain.string()).status == 0);
+  const Result tracked = run("track --with-std --in " + rec.string() + " --out " + with_std.string());
+  INFO(tracked.output);
+  REQUIRE(tracked.status == 0);
+  std::ifstream a(plain), b(with_std);
+  std::string header_a, header_b;
+  std::getline(a, header_a);
+  std::getline(b, header_b);
+  CHECK(header_b == header_a + ",heading_std_deg,tilt_std_deg");
+  // The first twelve columns are the plain file's, row by row; the two after them are nan
+  // until G is fixed (the 2 s T-pose window) and a positive std, in degrees, from then on.
+  int rows = 0, known = 0, unknown_after_known = 0;
+  double first_heading_deg = 0.0, last_heading_deg = 0.0, last_tilt_deg = 0.0;
+  for (std::string line_a, line_b; std::getline(a, line_a) && std::getline(b, line_b);) {
+    ++rows;
+    REQUIRE(line_b.rfind(line_a + ",", 0) == 0);
+    std::stringstream tail(line_b.substr(line_a.size() + 1));
+    std::string heading, tilt;
+    std::getline(tail, heading, ',');
+    std::getline(tail, tilt, ',');
+    if (heading == "nan") {
+      CHECK(tilt == "nan");
+      unknown_after_known += known > 0;
+      continue;
+    }
+    last_heading_deg = std::stod(heading);
+    last_tilt_deg = std::stod(tilt);
+    if (known++ == 0) first_heading_deg = last_heading_deg;
+  }
+  CHECK(rows == 801);
+  CHECK(known > 500);  // all but the T-pose window's ~200
+  CHECK(known < 700);
+  CHECK(unknown_after_known == 0);
+  MESSAGE("heading std " << first_heading_deg << " deg at G's fixing, " << last_heading_deg << " at the end; tilt "
+                         << last_tilt_deg);
+  // A UKF's attitude std is a fraction of a degree to a few degrees, never 0 or a radian read as degrees.
+  CHECK(last_heading_deg > 0.01);
+  CHECK(last_heading_deg < 20.0);
+  CHECK(last_tilt_deg > 0.01);
+  CHECK(last_tilt_deg < 20.0);
+  const Result madgwick = run("track --with-std --filter madgwick --in " + rec.string() + " --out " + (dir / "m.csv").string());
+  CHECK(madgwick.status == 2);
+  CHECK(madgwick.output.find("--with-std: filter 'madgwick' keeps no covariance") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "m.csv"));
+}
+
 TEST_CASE("cli: track and evaluate refuse recordings they cannot use") {
   TempDir dir;
   const fs::path imu_only = dir.write("imu.csv", std::string(kHeader) + staticRows(50));
@@ -295,6 +346,20 @@ TEST_CASE("cli: bench arm prints the suite's errors beside the paper's") {
   CHECK(r.output.find("all trials") != std::string::npos);
   CHECK(r.output.find("paper's reported RMSE") != std::string::npos);
   CHECK(r.output.find("lever-arm alignment on") != std::string::npos);
+  // The consistency columns, per trial and in the mean: a number where the covariance exists.
+  CHECK(r.output.find("NEES") != std::string::npos);
+  CHECK(r.output.find("reach_forward rapid seed 2") != std::string::npos);
+  std::istringstream lines(r.output);
+  double nees = -1.0, within_pct = -1.0;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("all trials", 0) != 0) continue;
+    std::istringstream words(line.substr(std::string("all trials").size()));
+    double elbow_cm = 0, wrist_cm = 0, upper_deg = 0, angle_deg = 0;
+    words >> elbow_cm >> wrist_cm >> upper_deg >> angle_deg >> nees >> within_pct;
+  }
+  CHECK(nees > 0.0);
+  CHECK(within_pct > 0.0);
+  CHECK(within_pct <= 100.0);
   const Result bad_seeds = run("bench arm --seeds 0");
   CHECK(bad_seeds.status == 2);
   CHECK(bad_seeds.output.find("--seeds: expected a whole number in [1, 100]") != std::string::npos);

@@ -275,6 +275,18 @@ void Renderer::drawRibbons(const FrameScene& scene, const glm::mat4& clip_from_w
     }
   }
   const std::size_t trail_vertices = vertices.size();
+  for (const Fan& fan : scene.fans) {
+    const glm::vec4& k = fan.fill_color;
+    for (std::size_t i = 1; i < fan.arc_world.size(); ++i) {
+      for (const glm::vec3& v : {fan.apex_world, fan.arc_world[i - 1], fan.arc_world[i]}) {
+        vertices.push_back({{v.x, v.y, v.z}, {k.r, k.g, k.b, k.a}});
+      }
+      add_quad(fan.arc_world[i - 1], fan.arc_world[i], fan.edge_width_m, fan.edge_color, fan.edge_color);
+    }
+    if (fan.arc_world.size() < 2) continue;
+    add_quad(fan.apex_world, fan.arc_world.front(), fan.edge_width_m, fan.edge_color, fan.edge_color);
+    add_quad(fan.apex_world, fan.arc_world.back(), fan.edge_width_m, fan.edge_color, fan.edge_color);
+  }
   if (scene.gizmo_world_from_sensor) {
     const glm::mat4& m = *scene.gizmo_world_from_sensor;
     const glm::vec3 origin(m[3]);
@@ -296,7 +308,7 @@ void Renderer::drawRibbons(const FrameScene& scene, const glm::mat4& clip_from_w
   glDepthMask(GL_FALSE);
   glDisable(GL_CULL_FACE);
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(trail_vertices));
-  // The gizmo is an overlay: drawn through the arm it sits in, so all three axes show.
+  // The fans and the gizmo are overlays: drawn through the arm they sit in, so they show.
   glDisable(GL_DEPTH_TEST);
   glDrawArrays(GL_TRIANGLES, static_cast<GLint>(trail_vertices), static_cast<GLsizei>(vertices.size() - trail_vertices));
   glEnable(GL_DEPTH_TEST);

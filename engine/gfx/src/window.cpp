@@ -24,6 +24,7 @@ Key fromGlfw(int key) {
     case GLFW_KEY_3: return Key::k3;
     case GLFW_KEY_4: return Key::k4;
     case GLFW_KEY_G: return Key::kG;
+    case GLFW_KEY_H: return Key::kH;
     case GLFW_KEY_P: return Key::kP;
     case GLFW_KEY_T: return Key::kT;
     case GLFW_KEY_Y: return Key::kY;

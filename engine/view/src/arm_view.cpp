@@ -1,6 +1,7 @@
 #include "armtracker/view/arm_view.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <limits>
 
@@ -8,6 +9,7 @@
 #include "armtracker/assets/retarget.hpp"
 #include "armtracker/assets/skinning.hpp"
 #include "armtracker/assets/tracker_frame.hpp"
+#include "armtracker/conventions.hpp"
 
 #ifndef ARMTRACKER_SOURCE_ASSET_DIR
 #error "ARMTRACKER_SOURCE_ASSET_DIR must name the source tree's assets/ directory"
@@ -109,6 +111,24 @@ gfx::FrameScene ArmView::scene(const ArmPoseSample& now, const std::vector<ArmPo
       wrist.age_s.push_back(static_cast<float>(age_s));
     }
     scene.trails = {elbow, wrist};
+  }
+  if (options.heading_fan && std::isfinite(now.heading_std_rad) && now.heading_std_rad > 0.0) {
+    // The elbow turned about the vertical through the shoulder (G's z; the figure's up), so
+    // the arc is where the elbow may be: wide for a level arm, none for one pointing straight down.
+    const Eigen::Vector3d elbow_G_m = armPose(now.q_G_from_upperarm, now.elbow_rad, geometry_).elbow_world_m;
+    const double half_rad = std::min(kHeadingFanSigmas * now.heading_std_rad, kPi);
+    constexpr int kArcPoints = 33;
+    gfx::Fan fan;
+    fan.apex_world = shoulderWorld();
+    for (int i = 0; i < kArcPoints; ++i) {
+      const double angle_rad = -half_rad + 2.0 * half_rad * i / (kArcPoints - 1);
+      fan.arc_world.push_back(shoulderWorld() +
+                              assets::modelFromG(Eigen::AngleAxisd(angle_rad, Eigen::Vector3d::UnitZ()) * elbow_G_m));
+    }
+    // The trails' elbow orange, faint: it belongs to the elbow and does not hide the figure.
+    fan.fill_color = {1.0f, 0.62f, 0.2f, 0.16f};
+    fan.edge_color = {1.0f, 0.7f, 0.3f, 0.55f};
+    scene.fans.push_back(std::move(fan));
   }
   if (options.sensor_gizmo) {
     // The IMU sits halfway down the upper arm; its axes are the upper arm's frame (G at rest).

@@ -36,6 +36,17 @@ struct Marker {
   glm::vec4 color{1.0f};  // linear RGB + opacity
 };
 
+// A translucent fan from an apex to an arc, drawn over the figure (not depth-tested, like the
+// gizmo) so that it shows where the arm hides it: the heading uncertainty at the elbow
+// (view/arm_view.hpp). The fill is faint; the arc and the two radii are drawn as ribbons.
+struct Fan {
+  glm::vec3 apex_world{0.0f};
+  std::vector<glm::vec3> arc_world;  // in order from one edge to the other; ≥ 2 points
+  glm::vec4 fill_color{1.0f};        // linear RGB + opacity
+  glm::vec4 edge_color{1.0f};
+  float edge_width_m = 0.004f;
+};
+
 struct SceneLights {
   glm::vec3 key_direction = glm::normalize(glm::vec3(0.45f, 0.85f, 0.55f));  // toward the light
   glm::vec3 key_color{1.9f, 1.8f, 1.7f};
@@ -63,6 +74,7 @@ struct FrameScene {
   glm::vec3 highlight_color{0.95f, 0.30f, 0.04f};
   std::vector<Trail> trails;
   std::vector<Marker> markers;
+  std::vector<Fan> fans;
   std::optional<glm::mat4> gizmo_world_from_sensor;  // sensor axes (x red, y green, z blue)
   float gizmo_length_m = 0.12f;
   float floor_height_m = 0.0f;

@@ -15,7 +15,7 @@ enum class Key {
   kOther,
   kEscape,
   k0, k1, k2, k3, k4,
-  kG, kP, kT, kY,
+  kG, kH, kP, kT, kY,
   kEqual, kMinus,                           // the main keyboard's = (+ with Shift) and -
   kKeypad0, kKeypadAdd, kKeypadSubtract,
 };

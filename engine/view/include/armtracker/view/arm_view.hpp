@@ -4,6 +4,7 @@
 // fading trails (the paper's Fig. 9), the IMU's axes. One ArmView per model; the window, the
 // headless viewer and screenshots all draw through it, so they show the same pixels.
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -26,6 +27,9 @@ struct ArmPoseSample {
   double t_s = 0.0;
   Eigen::Quaterniond q_G_from_upperarm = Eigen::Quaterniond::Identity();
   double elbow_rad = 0.0;
+  // 1σ of the upper arm's heading about G's vertical, rad (pipeline::ArmState::heading_std_rad);
+  // NaN: unknown (no fan is drawn).
+  double heading_std_rad = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct ArmViewOptions {
@@ -35,7 +39,14 @@ struct ArmViewOptions {
   // The tracked arm (the rig's upper arm and every joint below it: forearm, hand, fingers)
   // drawn in the scene's highlight colour, on whichever side is tracked, for any rigged model.
   bool highlight_tracked_arm = true;
+  // The heading uncertainty as a faint fan at the elbow: the elbow turned about the vertical
+  // through the shoulder by ±kHeadingFanSigmas σ of the sample's heading_std_rad (off by default;
+  // the viewer's H key and --heading-fan).
+  bool heading_fan = false;
 };
+
+// The fan spans ±2σ: where the elbow lies 95 % of the time if the std is honest.
+inline constexpr double kHeadingFanSigmas = 2.0;
 
 class ArmView {
  public:
