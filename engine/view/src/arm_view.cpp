@@ -125,9 +125,9 @@ gfx::FrameScene ArmView::scene(const ArmPoseSample& now, const std::vector<ArmPo
       fan.arc_world.push_back(shoulderWorld() +
                               assets::modelFromG(Eigen::AngleAxisd(angle_rad, Eigen::Vector3d::UnitZ()) * elbow_G_m));
     }
-    // The trails' elbow orange, faint: it belongs to the elbow and does not hide the figure.
-    fan.fill_color = {1.0f, 0.62f, 0.2f, 0.16f};
-    fan.edge_color = {1.0f, 0.7f, 0.3f, 0.55f};
+    // Pale blue, faint: it reads over the orange arm and the grey floor and hides neither.
+    fan.fill_color = {0.7f, 0.88f, 1.0f, 0.22f};
+    fan.edge_color = {0.8f, 0.93f, 1.0f, 0.75f};
     scene.fans.push_back(std::move(fan));
   }
   if (options.sensor_gizmo) {
