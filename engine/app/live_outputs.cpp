@@ -6,26 +6,10 @@
 #include "armtracker/assets/gltf_loader.hpp"
 #include "armtracker/assets/retarget.hpp"
 #include "armtracker/assets/vmc_rig.hpp"
+#include "armtracker/pipeline/record_row.hpp"
 
 namespace armtracker::cli {
 namespace {
-
-io::RecordRow recordRow(const pipeline::ArmState& state, const pipeline::RawSample& sample) {
-  io::RecordRow row;
-  row.t_s = sample.imu.t_s;
-  row.gyro_sensor_rad_s = sample.imu.gyro_sensor_rad_s;
-  row.accel_sensor_mps2 = sample.imu.accel_sensor_mps2;
-  row.mag_sensor_ut = sample.imu.mag_sensor_ut;
-  row.pot_counts = sample.pot_counts;
-  row.elbow_measured_rad = sample.elbow_rad;
-  row.est_q_G_from_upperarm = state.q_G_from_upperarm;
-  row.est_elbow_rad = state.elbow_rad;
-  row.est_elbow_G_m = state.elbow_G_m;
-  row.est_wrist_G_m = state.wrist_G_m;
-  row.status = static_cast<int>(state.status);
-  row.yaw_reset = state.yaw_reset;
-  return row;
-}
 
 stream::PoseFrame poseFrame(const pipeline::ArmState& state, ArmSide side) {
   return {state.t_s,
@@ -78,7 +62,7 @@ void LiveOutputs::onState(const pipeline::ArmState& state, const pipeline::RawSa
   if (streamer_) streamer_->send(poseFrame(state, params_.geometry.side));
   const std::lock_guard<std::mutex> lock(recorder_mutex_);
   if (recorder_) {
-    recorder_->append(recordRow(state, sample));
+    recorder_->append(pipeline::recordRow(state, sample));
     if (recording_first_t_s_ < 0.0) recording_first_t_s_ = sample.imu.t_s;
     recording_last_t_s_ = sample.imu.t_s;
   }

@@ -12,6 +12,7 @@
 #include "armtracker/io/recorder.hpp"
 #include "armtracker/pipeline/live_arm_tracker.hpp"
 #include "armtracker/pipeline/pipeline.hpp"
+#include "armtracker/pipeline/record_row.hpp"
 #include "armtracker/tracking/arm_tracking.hpp"
 #include "armtracker/math/so3.hpp"
 #include "support/turned_tpose.hpp"
@@ -28,19 +29,6 @@ RawSample rawSample(const ArmRecording& recording, std::size_t i, bool yaw_reset
   s.pot_counts = static_cast<double>(recording.pot_raw[i]);
   s.yaw_reset = yaw_reset;
   return s;
-}
-
-io::RecordRow recordRow(const ArmState& state, const RawSample& sample) {
-  io::RecordRow row;
-  row.t_s = sample.imu.t_s;
-  row.gyro_sensor_rad_s = sample.imu.gyro_sensor_rad_s;
-  row.accel_sensor_mps2 = sample.imu.accel_sensor_mps2;
-  row.mag_sensor_ut = sample.imu.mag_sensor_ut;
-  row.pot_counts = sample.pot_counts;
-  row.est_q_G_from_upperarm = state.q_G_from_upperarm;
-  row.status = static_cast<int>(state.status);
-  row.yaw_reset = state.yaw_reset;
-  return row;
 }
 
 }  // namespace
