@@ -223,23 +223,27 @@ double RobustUkf::fitReadingStd() const {
   return std::max(params_.mag_noise_ut, std::sqrt(state_.mag_noise_var_ut2));
 }
 
+std::optional<RecursiveSphereFit::Estimate> RobustUkf::feedFit(RecursiveSphereFit& fit, const Eigen::Vector3d& mag_sensor_ut,
+                                                              double memory_s, double prior_std_ut, double dt_s) {
+  fit.add(mag_sensor_ut, fitReadingStd(), 1.0 - firstOrderLowpassGain(dt_s, memory_s));
+  if (--state_.mag_fit_countdown > 0) return std::nullopt;
+  state_.mag_fit_countdown = kReadingsPerSolve;
+  std::optional<RecursiveSphereFit::Estimate> estimate =
+      fit.solve({prior_std_ut, state_.mag_norm_initial_ut, 0.2}, correlatedReadings(dt_s));
+  if (!estimate || estimate->residual_per_reading > params_.mag_fit_max_residual) return std::nullopt;
+  return estimate;
+}
+
 void RobustUkf::fitHardIron(const Eigen::Vector3d& mag_sensor_ut, double rate_rad_s, double dt_s) {
   // Readings at rest repeat one direction: they add nothing to the centre but weight.
   if (rate_rad_s < params_.mag_new_field_min_rate_rad_s) return;
-  const double reading_std = fitReadingStd();
-  state_.mag_fit.add(mag_sensor_ut, reading_std, 1.0 - firstOrderLowpassGain(dt_s, params_.mag_hard_iron_memory_s));
-  if (--state_.mag_fit_countdown > 0) return;
-  state_.mag_fit_countdown = kReadingsPerSolve;
-  const std::optional<RecursiveSphereFit::Estimate> fit =
-      state_.mag_fit.solve({params_.mag_initial_hard_iron_std_ut, state_.mag_norm_initial_ut, 0.2}, correlatedReadings(dt_s));
+  const std::optional<RecursiveSphereFit::Estimate> fit = feedFit(
+      state_.mag_fit, mag_sensor_ut, params_.mag_hard_iron_memory_s, params_.mag_initial_hard_iron_std_ut, dt_s);
   // Used once the sphere holds and the fit, widened for its correlated readings, is no less
   // certain than the prior in any direction; until then h stays at the prior's zero. (Waiting
   // for half the prior's std instead left a 5 µT hard iron unused through whole trials of
   // motion that turns the sensor about one axis, the heading wandering meanwhile.)
-  if (!fit || fit->residual_per_reading > params_.mag_fit_max_residual ||
-      fit->centre_covariance.diagonal().maxCoeff() > square(params_.mag_initial_hard_iron_std_ut)) {
-    return;
-  }
+  if (!fit || fit->centre_covariance.diagonal().maxCoeff() > square(params_.mag_initial_hard_iron_std_ut)) return;
   state_.mag_hard_iron_ut = fit->centre;
   state_.mag_hard_iron_covariance = fit->centre_covariance;
   state_.mag_norm_ref = fit->radius;
@@ -252,21 +256,18 @@ void RobustUkf::fitHardIron(const Eigen::Vector3d& mag_sensor_ut, double rate_ra
 
 void RobustUkf::fitCandidateHardIron(const Eigen::Vector3d& mag_sensor_ut, double rate_rad_s, double dt_s) {
   if (rate_rad_s < params_.mag_new_field_min_rate_rad_s) return;
-  const double reading_std = fitReadingStd();
   // Its memory is the time it must hold: readings from the change itself (a magnet being
-  // put on or taken off) fade before it can be adopted.
-  state_.mag_candidate_fit.add(mag_sensor_ut, reading_std, 1.0 - firstOrderLowpassGain(dt_s, params_.mag_new_field_s));
+  // put on or taken off) fade before it can be adopted. It is solved only once it has held.
   state_.mag_candidate_fit_s += dt_s;
-  if (state_.mag_candidate_fit_s < params_.mag_new_field_s || --state_.mag_fit_countdown > 0) return;
-  state_.mag_fit_countdown = kReadingsPerSolve;
-  const std::optional<RecursiveSphereFit::Estimate> fit =
-      state_.mag_candidate_fit.solve({params_.mag_candidate_std_ut, state_.mag_norm_initial_ut, 0.2}, correlatedReadings(dt_s));
-  // A new hard iron: the sphere holds, the centre is known to better than the first fit's
-  // prior, and it differs from the one in use by more than both uncertainties.
-  if (!fit || fit->residual_per_reading > params_.mag_fit_max_residual ||
-      fit->centre_covariance.diagonal().maxCoeff() > 0.25 * square(params_.mag_initial_hard_iron_std_ut)) {
+  if (state_.mag_candidate_fit_s < params_.mag_new_field_s) {
+    state_.mag_candidate_fit.add(mag_sensor_ut, fitReadingStd(), 1.0 - firstOrderLowpassGain(dt_s, params_.mag_new_field_s));
     return;
   }
+  const std::optional<RecursiveSphereFit::Estimate> fit =
+      feedFit(state_.mag_candidate_fit, mag_sensor_ut, params_.mag_new_field_s, params_.mag_candidate_std_ut, dt_s);
+  // A new hard iron: the sphere holds, the centre is known to better than the first fit's
+  // prior, and it differs from the one in use by more than both uncertainties.
+  if (!fit || fit->centre_covariance.diagonal().maxCoeff() > 0.25 * square(params_.mag_initial_hard_iron_std_ut)) return;
   state_.mag_fit = state_.mag_candidate_fit;
   useHardIron(*fit, mag_sensor_ut);
 }

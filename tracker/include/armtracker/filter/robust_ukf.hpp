@@ -22,6 +22,7 @@
 // Per sample, in this order: predict (gyro), correctAccel, correctMag, correctRest.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <optional>
 
 #include "armtracker/filter/lowpass.hpp"
 #include "armtracker/filter/mag_trust.hpp"
@@ -242,6 +243,10 @@ class RobustUkf final : public OrientationFilter {
   void initializeMagModel(const Eigen::Vector3d& mag_sensor_ut);
   void learnTurnNoise(double departure_sq_per_axis, double turned_rad, double dt_s);
   double fitReadingStd() const;
+  // Adds a reading to a hard-iron fit (forgetting with memory_s) and, every few readings,
+  // solves it from a prior of zero with prior_std_ut: the estimate if the sphere holds.
+  std::optional<RecursiveSphereFit::Estimate> feedFit(RecursiveSphereFit& fit, const Eigen::Vector3d& mag_sensor_ut,
+                                                      double memory_s, double prior_std_ut, double dt_s);
   void fitHardIron(const Eigen::Vector3d& mag_sensor_ut, double rate_rad_s, double dt_s);
   void fitCandidateHardIron(const Eigen::Vector3d& mag_sensor_ut, double rate_rad_s, double dt_s);
   void useHardIron(const RecursiveSphereFit::Estimate& estimate, const Eigen::Vector3d& mag_sensor_ut);
