@@ -185,9 +185,14 @@ TEST_CASE("recorder: kill -9 while writing flat out never leaves a torn line") {
     }
     // The kill must land while rows stream, not before the child has started: wait (up to
     // 10 s on a loaded machine) until the header and some rows have reached the file.
+    // (file_size reports an error, not 0, for a file the child has not created yet: as 0.)
     const auto started = std::chrono::steady_clock::now();
-    std::error_code size_error;
-    while (fs::file_size(file, size_error) < 8192 && std::chrono::steady_clock::now() - started < std::chrono::seconds(10)) {
+    const auto size_now = [&file] {
+      std::error_code size_error;
+      const std::uintmax_t size = fs::file_size(file, size_error);
+      return size_error ? std::uintmax_t{0} : size;
+    };
+    while (size_now() < 8192 && std::chrono::steady_clock::now() - started < std::chrono::seconds(10)) {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
     const int wait_ms = delay_ms(rng);
