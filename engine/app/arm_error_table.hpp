@@ -6,6 +6,7 @@
 // when honest); "-" for a filter that keeps no covariance.
 #include "armtracker/eval/consistency.hpp"
 #include "armtracker/tracking/arm_tracking.hpp"
+#include "armtracker/tracking/arm_errors.hpp"
 
 namespace armtracker::cli {
 

@@ -16,6 +16,7 @@
 #include "armtracker/io/arm_recording.hpp"
 #include "armtracker/sim/bench_suites.hpp"
 #include "armtracker/tracking/arm_tracking.hpp"
+#include "armtracker/tracking/arm_errors.hpp"
 #include "arm_error_table.hpp"
 #include "cli_errors.hpp"
 #include "commands.hpp"

@@ -15,6 +15,7 @@
 #include "armtracker/pipeline/device_source.hpp"
 #include "armtracker/pipeline/pipeline.hpp"
 #include "armtracker/tracking/arm_tracking.hpp"
+#include "armtracker/tracking/arm_errors.hpp"
 #include "arm_error_table.hpp"
 #include "cli_errors.hpp"
 #include "commands.hpp"

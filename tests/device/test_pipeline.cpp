@@ -16,6 +16,7 @@
 #include "armtracker/sim/arm_motion.hpp"
 #include "armtracker/sim/sensor_model.hpp"
 #include "armtracker/tracking/arm_tracking.hpp"
+#include "armtracker/tracking/tpose_window_search.hpp"
 
 using namespace armtracker;
 using namespace armtracker::pipeline;
@@ -147,7 +148,7 @@ TEST_CASE("LiveArmTracker with accmag init tracks from the first sample, in ENU"
   CHECK(so3::angleBetween(first.q_G_from_upperarm, batch.q_G_from_upperarm[0]) < 1e-7);
 }
 
-// The T-pose guard (tracking/arm_tracking.hpp, TPoseWindowSearch): G comes from the first still,
+// The T-pose guard (tracking/tpose_window_search.hpp, TPoseWindowSearch): G comes from the first still,
 // near-horizontal window, live and batch alike, and a run without one is never tracked.
 namespace {
 

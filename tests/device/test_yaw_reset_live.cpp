@@ -15,6 +15,7 @@
 #include "armtracker/pipeline/record_row.hpp"
 #include "armtracker/tracking/arm_tracking.hpp"
 #include "armtracker/math/so3.hpp"
+#include "armtracker/tracking/output_frame.hpp"
 #include "support/turned_tpose.hpp"
 
 using namespace armtracker;

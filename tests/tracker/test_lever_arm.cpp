@@ -9,6 +9,7 @@
 #include "armtracker/sim/arm_motion.hpp"
 #include "armtracker/sim/sensor_model.hpp"
 #include "armtracker/tracking/arm_tracking.hpp"
+#include "armtracker/tracking/arm_errors.hpp"
 
 using namespace armtracker;
 

@@ -16,6 +16,7 @@
 #include "armtracker/sim/bench_suites.hpp"
 #include "armtracker/sim/sensor_model.hpp"
 #include "armtracker/tracking/arm_tracking.hpp"
+#include "armtracker/tracking/arm_errors.hpp"
 
 using namespace armtracker;
 

@@ -9,6 +9,7 @@
 #include "armtracker/io/arm_recording.hpp"
 #include "armtracker/io/csv_table.hpp"
 #include "armtracker/tracking/arm_tracking.hpp"
+#include "armtracker/tracking/output_frame.hpp"
 #include "support/test_support.hpp"
 #include "support/turned_tpose.hpp"
 

@@ -17,6 +17,7 @@
 #include "armtracker/sim/device_stream.hpp"
 #include "armtracker/ui/config_store.hpp"
 #include "armtracker/ui/tune_report.hpp"
+#include "armtracker/tracking/output_frame.hpp"
 
 namespace armtracker::viewer {
 

@@ -8,6 +8,7 @@
 #include "armtracker/filter/param_checks.hpp"
 #include "armtracker/math/so3.hpp"
 #include "armtracker/tracking/arm_tracker.hpp"
+#include "armtracker/tracking/output_frame.hpp"
 #include "armtracker/tracking/track_progress.hpp"
 
 namespace armtracker {
@@ -22,125 +23,11 @@ void ArmTrackingParams::validate() const {
   }
 }
 
-TPoseMeans tposeMeans(std::span<const ImuSample> window) {
-  TPoseMeans means;
-  std::size_t accel_count = 0, gyro_count = 0;
-  for (const ImuSample& s : window) {
-    if (s.accel_sensor_mps2.allFinite()) {
-      means.accel_mps2 += s.accel_sensor_mps2;
-      ++accel_count;
-    }
-    if (s.gyro_sensor_rad_s.allFinite()) {
-      means.gyro_rad_s += s.gyro_sensor_rad_s;
-      ++gyro_count;
-    }
-  }
-  if (accel_count > 0) means.accel_mps2 /= static_cast<double>(accel_count);
-  if (gyro_count > 0) means.gyro_rad_s /= static_cast<double>(gyro_count);
-  return means;
-}
-
-Eigen::Quaterniond tiltAlignment(const TPoseMeans& means) {
-  if (!(means.accel_mps2.norm() > 0.0)) return Eigen::Quaterniond::Identity();
-  return so3::fromTwoVectors(means.accel_mps2.normalized(), Eigen::Vector3d::UnitZ());
-}
-
-Eigen::Vector3d upperArmAxisSensor(const ArmGeometry& geometry) {
-  return geometry.side == ArmSide::kLeft ? Eigen::Vector3d(-1.0, 0.0, 0.0) : Eigen::Vector3d(1.0, 0.0, 0.0);
-}
-
-TPoseWindowSearch::TPoseWindowSearch(double window_s, const Eigen::Vector3d& upper_arm_axis_sensor,
-                                     const calibration::TPoseWindowParams& params)
-    : window_s_(window_s), upper_arm_axis_sensor_(upper_arm_axis_sensor), params_(params) {
-  params_.validate();
-}
-
-void TPoseWindowSearch::reset() {
-  pending_.clear();
-  window_samples_.clear();
-  last_check_ = {};
-  best_check_ = {};
-}
-
-namespace {
-
-// How much a failed check tells a person: held still but not horizontal says the most (raise
-// the arm), then moving; a window too short for the stillness test says nothing.
-int checkRank(const calibration::TPoseWindowCheck& check) {
-  switch (check.status) {
-    case calibration::TPoseWindowStatus::kOk: return 4;
-    case calibration::TPoseWindowStatus::kNotHorizontal: return 3;
-    case calibration::TPoseWindowStatus::kMoving: return 2;
-    case calibration::TPoseWindowStatus::kTooShort: return 1;
-  }
-  return 0;
-}
-
-}  // namespace
-
-bool TPoseWindowSearch::push(const ImuSample& sample) {
-  pending_.push_back(sample);
-  const double t_s = sample.t_s;
-  // The latest start that still leaves a full window: drop the front while the next sample
-  // would do too.
-  while (pending_.size() >= 2 && t_s - pending_[1].t_s >= window_s_) pending_.pop_front();
-  if (!(t_s - pending_.front().t_s >= window_s_)) return false;
-  window_samples_.clear();
-  const double start_s = pending_.front().t_s;
-  for (const ImuSample& s : pending_) {
-    if (s.t_s - start_s > window_s_) break;
-    window_samples_.push_back(s);
-  }
-  last_check_ = calibration::checkTPoseWindow(window(), upper_arm_axis_sensor_, params_);
-  const int rank = checkRank(last_check_), best_rank = checkRank(best_check_);
-  // Among still windows that are not horizontal, the one closest to horizontal.
-  if (rank > best_rank ||
-      (rank == best_rank && last_check_.status == calibration::TPoseWindowStatus::kNotHorizontal &&
-       std::abs(last_check_.upper_arm_elevation_rad) < std::abs(best_check_.upper_arm_elevation_rad))) {
-    best_check_ = last_check_;
-  }
-  return last_check_.status == calibration::TPoseWindowStatus::kOk;
-}
-
 ImuSample calibratedSample(const ImuSample& sample, const ArmTrackingParams& params) {
   ImuSample out = sample;
   if (params.gyro_bias_sensor_rad_s) out.gyro_sensor_rad_s -= *params.gyro_bias_sensor_rad_s;
   if (params.magnetometer) out.mag_sensor_ut = calibration::applyMagCalibration(*params.magnetometer, sample.mag_sensor_ut);
   return out;
-}
-
-double headingAboutVertical_rad(const Eigen::Quaterniond& q) {
-  if (q.w() == 0.0 && q.z() == 0.0) return 0.0;
-  // q and −q are one rotation: the twist of −q is the same turn, so fold into (−π, π].
-  const double heading_rad = 2.0 * std::atan2(q.z(), q.w());
-  if (heading_rad > kPi) return heading_rad - 2.0 * kPi;
-  if (heading_rad <= -kPi) return heading_rad + 2.0 * kPi;
-  return heading_rad;
-}
-
-void OutputFrame::setReference(const Eigen::Quaterniond& q_imu_tpose_from_enu, const Eigen::Quaterniond& m_arm_from_imu) {
-  q_imu_tpose_from_enu_ = q_imu_tpose_from_enu;
-  m_arm_from_imu_ = m_arm_from_imu;
-  q_G_from_G0_.setIdentity();
-}
-
-Eigen::Quaterniond OutputFrame::upperArmInG(const Eigen::Quaterniond& q_enu_from_imu) const {
-  return (q_G_from_G0_ * m_arm_from_imu_ * q_imu_tpose_from_enu_ * q_enu_from_imu * m_arm_from_imu_.conjugate())
-      .normalized();
-}
-
-void OutputFrame::resetHeading(const Eigen::Quaterniond& q_enu_from_imu) {
-  // In G0 the arm's heading is h0; the reset's G is G0 turned by h0 about the vertical, so
-  // Y = R_z(−h0) whatever earlier resets made it (a heading about z adds under R_z).
-  const Eigen::Quaterniond q_G0_from_upperarm =
-      (m_arm_from_imu_ * q_imu_tpose_from_enu_ * q_enu_from_imu * m_arm_from_imu_.conjugate()).normalized();
-  // A twist too small to normalise (a half turn about a horizontal axis) has no heading.
-  if (std::hypot(q_G0_from_upperarm.w(), q_G0_from_upperarm.z()) < 1e-9) return;
-  q_G_from_G0_ = Eigen::AngleAxisd(-headingAboutVertical_rad(q_G0_from_upperarm), Eigen::Vector3d::UnitZ());
-}
-
-Eigen::Quaterniond leverArmMounting(const calibration::LeverArmFit& fit, const Eigen::Quaterniond& q_arm_from_imu_tilt) {
-  return Eigen::Quaterniond(Eigen::AngleAxisd(-fit.yaw_applied_rad, Eigen::Vector3d::UnitZ())) * q_arm_from_imu_tilt;
 }
 
 ArmTrack trackRecording(const ArmRecording& recording, const ArmTrackingParams& params) {
@@ -223,33 +110,6 @@ ArmTrack trackRecording(const ArmRecording& recording, const ArmTrackingParams& 
     track.wrist_G_m[i] = pose.wrist_world_m;
   }
   return track;
-}
-
-ArmErrors armErrors(const ArmTrack& track, const ArmRecording& recording) {
-  if (recording.truth.size() != track.t_s.size()) {
-    throw std::invalid_argument("armErrors: the recording has no truth for every sample");
-  }
-  ArmErrors e;
-  double elbow_sq = 0.0, wrist_sq = 0.0, orientation_sq = 0.0, angle_sq = 0.0;
-  for (std::size_t i = 0; i < track.t_s.size(); ++i) {
-    const ArmTruth& truth = recording.truth[i];
-    if (!truth.q_G_from_upperarm.coeffs().allFinite()) continue;
-    elbow_sq += (track.elbow_G_m[i] - truth.elbow_G_m).squaredNorm();
-    wrist_sq += (track.wrist_G_m[i] - truth.wrist_G_m).squaredNorm();
-    const double orientation_deg = so3::angleBetween(track.q_G_from_upperarm[i], truth.q_G_from_upperarm) * kDegPerRad;
-    orientation_sq += orientation_deg * orientation_deg;
-    const double angle_deg = (track.elbow_rad[i] - truth.elbow_rad) * kDegPerRad;
-    angle_sq += angle_deg * angle_deg;
-    ++e.samples;
-  }
-  if (e.samples > 0) {
-    const double n = static_cast<double>(e.samples);
-    e.elbow_rmse_m = std::sqrt(elbow_sq / n);
-    e.wrist_rmse_m = std::sqrt(wrist_sq / n);
-    e.orientation_rmse_deg = std::sqrt(orientation_sq / n);
-    e.elbow_angle_rmse_deg = std::sqrt(angle_sq / n);
-  }
-  return e;
 }
 
 }  // namespace armtracker

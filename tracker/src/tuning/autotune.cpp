@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "armtracker/pipeline/tuning.hpp"
+#include "armtracker/tracking/arm_errors.hpp"
 
 namespace armtracker::tuning {
 

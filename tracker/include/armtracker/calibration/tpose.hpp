@@ -83,7 +83,7 @@ struct TPoseResult {
 };
 
 // Whether a window of samples is a still T-pose, as tracking needs its reference window to be
-// (tracking/arm_tracking.hpp: the first such window of tpose_alignment_s defines G). Without
+// (tracking/tpose_window_search.hpp: the first such window of tpose_alignment_s defines G). Without
 // this check a recording that starts with the arm moving, or held still but hanging, gives a
 // G that is no T-pose, and every later pose is wrong by that offset (a 97° reach read as 0°).
 struct TPoseWindowParams {

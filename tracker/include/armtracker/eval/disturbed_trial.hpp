@@ -15,6 +15,7 @@
 #include "armtracker/eval/heading_deflection.hpp"
 #include "armtracker/sim/bench_suites.hpp"
 #include "armtracker/tracking/arm_tracking.hpp"
+#include "armtracker/tracking/arm_errors.hpp"
 
 namespace armtracker::eval {
 

@@ -43,7 +43,7 @@ struct RawSample {
   // clock): the worker starts tracking afresh, with a new T-pose window.
   bool restart = false;
   // A yaw reset at this sample: the arm is in the T-pose, so the tracker re-aligns G's heading
-  // (tracking/arm_tracking.hpp, OutputFrame). Set by the worker for the viewer's request
+  // (tracking/output_frame.hpp, OutputFrame). Set by the worker for the viewer's request
   // (Pipeline::requestYawReset) and by a replay for the resets its file records.
   bool yaw_reset = false;
   Clock::time_point arrival_time{};     // when the sample (its last byte) reached this process

@@ -22,6 +22,8 @@
 #include "armtracker/filter/orientation_filter.hpp"
 #include "armtracker/sensors/imu_sample.hpp"
 #include "armtracker/tracking/arm_tracking.hpp"
+#include "armtracker/tracking/output_frame.hpp"
+#include "armtracker/tracking/tpose_window_search.hpp"
 
 namespace armtracker {
 
