@@ -2,11 +2,12 @@
 // The upper arm's long axis in the IMU frame, from the accelerometer's lever arm: a
 // functional calibration of the one part of the IMU's mounting a still T-pose cannot see.
 //
-// Why. The T-pose's gravity gives the IMU's tilt on the arm (tpose_window_search.cpp, tiltAlignment), but not its
-// turn about the vertical, which is the hinge axis z there: the case may sit a degree or
-// two askew along the arm, and every elbow position then errs by up to l_u times twice that
-// angle, however good the filter. Gravity and the field are world vectors and cannot tell
-// the bone from the case; only the arm's own motion can.
+// Why. The T-pose's gravity gives the IMU's tilt on the arm (tiltAlignment,
+// tracking/tpose_window_search.hpp), but not its turn about the vertical, which is the hinge
+// axis z there: the case may sit a degree or two askew along the arm, and every elbow
+// position then errs by up to l_u times twice that angle, however good the filter. Gravity and
+// the field are world vectors and cannot tell the bone from the case; only the arm's own
+// motion can.
 //
 // How. The shoulder is the fixed point the paper's kinematics assume (eqs. 5–6), so the
 // IMU at r (sensor frame, from the shoulder joint centre) feels, besides gravity, the
